@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarm3d VERSION 0.1.0 LANGUAGES C CXX)
+
+# swarm3d: decentralized 3D mobile robotic sensor networks on Bullet, rendered with OSMesa.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SWARM3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWARM3D_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SWARM3D_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SWARM3D_BUILD_RENDER "Build the OSMesa renderer" ON)
+
+find_program(SWARM3D_CCACHE ccache)
+if(SWARM3D_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SWARM3D_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${SWARM3D_CCACHE})
+endif()
+
+include(cmake/Swarm3dDeps.cmake)
+
+add_library(swarm3d_options INTERFACE)
+target_compile_options(swarm3d_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+target_include_directories(swarm3d_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(swarm3d_options INTERFACE SWARM3D_VERSION="${PROJECT_VERSION}")
+if(SWARM3D_SANITIZE)
+  target_compile_options(swarm3d_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(swarm3d_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(controllers)
+if(SWARM3D_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(scenarios)
+
+if(SWARM3D_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SWARM3D_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,77 @@
+// A run-level algorithm: makes one Agent per vehicle, says how rounds end, and judges the run
+// from the omniscient Snapshot (metrics, success, summary, what to draw). Judging never feeds back
+// into the agents, so decentralization holds.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "controllers/agent.h"
+#include "controllers/params.h"
+#include "engine/snapshot.h"
+#include "engine/world_config.h"
+
+namespace swarm3d::controllers {
+
+/// How rounds (communication instants) are delimited.
+struct RoundRule {
+  enum class Kind {
+    kArrival,   ///< a round ends when every live agent is at its goal, or after timeout_s
+    kPeriodic,  ///< a round every period_s (the formation law's comm_period)
+  };
+  Kind kind = Kind::kArrival;
+  double period_s = 0.01;
+  double timeout_s = 60.0;
+};
+
+using SummaryValue = std::variant<bool, int64_t, double, std::string, std::vector<double>>;
+/// Algorithm-specific summary.json entries, in order.
+using Summary = std::vector<std::pair<std::string, SummaryValue>>;
+
+/// Things the renderer may draw for an algorithm, in world coordinates.
+struct OverlayPoint {
+  enum class Style { kVacant, kOccupied, kSlot, kGoal };
+  Vec3 position_m;
+  Style style = Style::kVacant;
+};
+
+struct Overlay {
+  std::vector<OverlayPoint> points;  ///< grid vertices, formation slots, goals
+  std::string headline;              ///< e.g. "occupancy 87.0 %", "targets 2/3"
+};
+
+/// What an algorithm is told about the run it is part of (the deployment, not the world state).
+struct RunContext {
+  engine::WorldConfig world;
+  uint32_t targets_total = 0;  ///< known target count, for the known-count stop rules
+};
+
+class Algorithm {
+ public:
+  virtual ~Algorithm() = default;
+  virtual RoundRule Rounds() const = 0;
+  /// A fresh agent for vehicle id (the runner calls Reset on it).
+  virtual std::unique_ptr<Agent> MakeAgent(VehicleId id) = 0;
+  /// Names of the algorithm's metrics.csv columns (after the runner's common ones).
+  virtual std::vector<std::string> MetricColumns() const = 0;
+  /// Called at the end of every round with the omniscient snapshot; fills one value per column.
+  virtual void EndRound(const engine::Snapshot& snapshot, std::span<Agent* const> agents,
+                        std::vector<double>& row) = 0;
+  /// The algorithm's goal is reached and the run can stop.
+  virtual bool Finished() const = 0;
+  /// The goal was reached (the summary's success).
+  virtual bool Success() const = 0;
+  /// The algorithm's summary.json entries.
+  virtual Summary Summarize() const = 0;
+  /// What to draw now (may be empty).
+  virtual Overlay Draw(const engine::Snapshot&) const { return {}; }
+  /// Optional per-tick hook for continuous algorithms (formation error series); default nothing.
+  virtual void EndTick(const engine::Snapshot&, std::span<Agent* const>) {}
+};
+
+}  // namespace swarm3d::controllers

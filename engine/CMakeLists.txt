@@ -1,0 +1,11 @@
+# swarm3d_core: header-only value types and seeded streams (no Bullet) that every layer uses.
+add_library(swarm3d_core INTERFACE)
+target_link_libraries(swarm3d_core INTERFACE swarm3d_options)
+add_library(swarm3d::core ALIAS swarm3d_core)
+
+# swarm3d_engine: the World on Bullet. Only world.cpp and vehicle.cpp include Bullet.
+add_library(swarm3d_engine STATIC
+  vehicle_profile.cpp
+)
+target_link_libraries(swarm3d_engine PUBLIC swarm3d_core PRIVATE swarm3d::bullet)
+add_library(swarm3d::engine ALIAS swarm3d_engine)

@@ -1,0 +1,52 @@
+// The World owns all simulation state: the Bullet dynamics world (zero gravity), the region
+// walls, the vehicles, the targets, the comm graph, the clock and the seeded streams. Tick()
+// advances one fixed dt through the named stages of a tick.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "controllers/agent.h"
+#include "controllers/algorithm.h"
+#include "engine/snapshot.h"
+#include "engine/world_config.h"
+
+namespace swarm3d::engine {
+
+class World {
+ public:
+  /// Builds the Bullet world, walls, vehicles (placed from config) and targets.
+  World(const WorldConfig& config, const controllers::RoundRule& rounds);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// One tick: sense → communicate (round starts) → decide → actuate → step → read back,
+  /// detect targets and contacts → record. agents[i] drives vehicle i.
+  void Tick(std::span<controllers::Agent* const> agents);
+
+  /// The world after the last tick.
+  const Snapshot& snapshot() const;
+  double time_s() const;
+  uint64_t tick() const;
+  /// Rounds completed so far.
+  uint64_t rounds_completed() const;
+  /// True when the last Tick() ended a round.
+  bool round_ended() const;
+  /// True when every live agent reported done on the last tick (and at least one is live).
+  bool all_done() const;
+  /// Live (not failed) vehicles.
+  uint32_t live_count() const;
+  const WorldConfig& config() const;
+
+  /// Digest of the full state (positions, headings, speeds, targets,
+  /// time), for determinism tests: equal runs give equal hashes.
+  uint64_t StateHash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarm3d::engine
