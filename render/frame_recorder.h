@@ -1,0 +1,35 @@
+// Records the PNG frame sequence of a run: renders snapshots offscreen (OSMesa) and writes
+// frame_000001.png, ... off the simulation thread. Only constructed when frames are requested,
+// so runs without --frames make no GL context.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "controllers/algorithm.h"
+#include "engine/snapshot.h"
+#include "scenarios/scenario.h"
+
+namespace swarm3d::render {
+
+class FrameRecorder {
+ public:
+  /// Creates the GL context and the frames folder; throws std::runtime_error with a clear
+  /// message when either cannot be made.
+  FrameRecorder(const scenarios::RenderSpec& spec, const std::string& frames_dir,
+                const std::string& scenario_name);
+  ~FrameRecorder();
+  FrameRecorder(const FrameRecorder&) = delete;
+  FrameRecorder& operator=(const FrameRecorder&) = delete;
+
+  /// Renders one frame of the snapshot with the algorithm's overlay and queues it for writing.
+  void Capture(const engine::Snapshot& snapshot, const controllers::Overlay& overlay);
+  /// Waits for every queued frame to be written; throws on a write error. Returns frames written.
+  int Finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarm3d::render
