@@ -1,0 +1,14 @@
+// The `swarm3d` subcommands. Each takes the arguments after its name and returns the exit status
+// (0 ok, 1 runtime error, 2 bad usage or bad scenario). main.cpp dispatches on the name.
+#pragma once
+
+namespace swarm3d::scenarios {
+
+int CmdRun(int argc, char** argv);         ///< swarm3d run FILE [...]
+int CmdGrids(int argc, char** argv);       ///< swarm3d grids --region LX,LY,LZ --rs R [...]
+int CmdBatch(int argc, char** argv);       ///< swarm3d batch FILE --trials N [...]
+int CmdTune(int argc, char** argv);        ///< swarm3d tune FILE --param k=lo:hi [...]
+int CmdReproduce(int argc, char** argv);   ///< swarm3d reproduce [--trials N] [--out DIR]
+int CmdAlgorithms(int argc, char** argv);  ///< swarm3d algorithms: names, params and docs
+
+}  // namespace swarm3d::scenarios
