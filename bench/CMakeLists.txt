@@ -1,1 +1,15 @@
 # Benchmarks (Google Benchmark or bench binaries that print a table); never run by ctest.
+
+# bench_engine: bare Bullet vs a full World::Tick, and the comm graph vs the naive O(N²) search
+add_executable(bench_engine bench_engine.cpp)
+target_link_libraries(bench_engine PRIVATE swarm3d::engine swarm3d::bullet swarm3d_options)
+
+# bench_render: ms per 1280x720 frame (draw, text overlay, PNG encoding apart) for 100..10 000 vehicles
+if(SWARM3D_BUILD_RENDER)
+  add_executable(bench_render bench_render.cpp)
+  target_link_libraries(bench_render PRIVATE swarm3d::render benchmark::benchmark swarm3d_options)
+endif()
+
+# bench_batch: trials per second of `swarm3d batch` on the coverage scenario, 1 and 2 jobs
+add_executable(bench_batch bench_batch.cpp)
+target_link_libraries(bench_batch PRIVATE swarm3d::scenarios swarm3d_options)

@@ -14,6 +14,8 @@ add_library(swarm3d::bullet ALIAS swarm3d_bullet)
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+# NLopt's derivative-free optimizers drive `swarm3d tune` (its C API; the C++ one adds nothing here)
+find_package(NLopt REQUIRED CONFIG)
 
 if(SWARM3D_BUILD_RENDER)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

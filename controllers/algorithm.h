@@ -72,6 +72,9 @@ class Algorithm {
   virtual Overlay Draw(const engine::Snapshot&) const { return {}; }
   /// Optional per-tick hook for continuous algorithms (formation error series); default nothing.
   virtual void EndTick(const engine::Snapshot&, std::span<Agent* const>) {}
+  /// Whether the row the last EndRound filled goes into metrics.csv (default: every round), so
+  /// algorithms with very frequent rounds (formation, T_s = 0.01 s) can thin their time series.
+  virtual bool RowDue() const { return true; }
 };
 
 }  // namespace swarm3d::controllers

@@ -13,6 +13,15 @@ struct GuidanceParams {
   double loiter_radius_m = 0.0;      ///< 0 = derived from v_min and the turn-rate limits
 };
 
+/// Arrival rule. A vehicle that can hover (v_min = 0) flies straight at the goal, turning in
+/// place first when its heading is far off, and has arrived within arrival_tolerance_m of it.
+/// A vehicle that cannot stop (v_min > 0) converges onto a horizontal loiter circle of radius
+/// LoiterRadius() centred on the goal (spiralling up or down to the goal's height when it is
+/// steeply above or below), and has arrived within LoiterRadius() + arrival_tolerance_m of it.
+/// The loiter radius is 1.5·v_min / min(r_max, u_max), so the orbit is flyable at v_min with
+/// turn authority to spare, or loiter_radius_m when set (never below the tightest turn at v_min);
+/// a goal inside the vehicle's turning circle is therefore reached by the orbit, never circled
+/// at a distance forever.
 class Guidance {
  public:
   Guidance() = default;
@@ -25,10 +34,16 @@ class Guidance {
 
   const GuidanceParams& params() const { return params_; }
   const engine::VehicleProfile& profile() const { return profile_; }
+  /// Radius of the loiter circle about the goal, m (0 for vehicles that can hover).
+  double LoiterRadius() const { return loiter_radius_m_; }
+  /// Distance from the goal within which Steer reports arrival, m (see the arrival rule above).
+  double ArrivalRadius() const { return arrival_radius_m_; }
 
  private:
   engine::VehicleProfile profile_;
   GuidanceParams params_;
+  double loiter_radius_m_ = 0.0;
+  double arrival_radius_m_ = GuidanceParams{}.arrival_tolerance_m;
 };
 
 }  // namespace swarm3d::controllers

@@ -67,6 +67,18 @@ class Lattice {
   double rot_[3][3];  ///< lattice frame → world frame
 };
 
+/// One row of the grid comparison `swarm3d grids` prints (thesis Table comp1).
+struct GridTableRow {
+  GridKind kind = GridKind::kTruncatedOctahedron;
+  uint64_t vertices = 0;
+  double ratio_to_truncated_octahedron = 0.0;  ///< vertices / truncated-octahedral vertices
+  double volumetric_quotient = 0.0;
+  double required_comm_ratio = 0.0;  ///< R_c/R_s a connected network needs
+};
+/// The four grids over region, each axis-aligned with a vertex at the region's centre.
+std::vector<GridTableRow> CompareGrids(const engine::Box& region, double sensing_range_m,
+                                       VertexSet set);
+
 std::string_view GridName(GridKind kind);
 /// Parses "truncated_octahedron", "cube", "hexagonal_prism", "rhombic_dodecahedron".
 bool ParseGridKind(std::string_view name, GridKind& kind);

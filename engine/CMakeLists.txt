@@ -5,7 +5,12 @@ add_library(swarm3d::core ALIAS swarm3d_core)
 
 # swarm3d_engine: the World on Bullet. Only world.cpp and vehicle.cpp include Bullet.
 add_library(swarm3d_engine STATIC
+  comm_graph.cpp
+  region.cpp
+  targets.cpp
+  vehicle.cpp
   vehicle_profile.cpp
+  world.cpp
 )
 target_link_libraries(swarm3d_engine PUBLIC swarm3d_core PRIVATE swarm3d::bullet)
 add_library(swarm3d::engine ALIAS swarm3d_engine)

@@ -1,2 +1,29 @@
 # swarm3d_scenarios: the YAML loader (the only yaml-cpp user), the runner and outputs;
 # swarm3d: the command-line program.
+add_library(swarm3d_scenarios STATIC
+  cli.cpp
+  output.cpp
+  loader.cpp
+  runner.cpp
+  cmd_run.cpp
+  cmd_grids.cpp
+  stats.cpp
+  batch.cpp
+  cmd_batch.cpp
+  tune.cpp
+  cmd_tune.cpp
+  reproduce.cpp
+)
+target_link_libraries(swarm3d_scenarios PUBLIC swarm3d::engine swarm3d::controllers
+  Threads::Threads PRIVATE yaml-cpp NLopt::nlopt)
+# reproduce and the batch bench find the thesis scenarios here unless told otherwise
+target_compile_definitions(swarm3d_scenarios PUBLIC
+  SWARM3D_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+if(TARGET swarm3d_render)
+  target_link_libraries(swarm3d_scenarios PUBLIC swarm3d_render)
+  target_compile_definitions(swarm3d_scenarios PUBLIC SWARM3D_HAVE_RENDER)
+endif()
+add_library(swarm3d::scenarios ALIAS swarm3d_scenarios)
+
+add_executable(swarm3d main.cpp)
+target_link_libraries(swarm3d PRIVATE swarm3d::scenarios)

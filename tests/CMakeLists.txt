@@ -6,3 +6,61 @@ function(swarm3d_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "SWARM3D_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
+
+swarm3d_add_test(lattice_test SOURCES controllers/lattice_test.cpp LIBS swarm3d::lattice)
+
+# controllers: guidance, consensus, rendezvous, registry
+swarm3d_add_test(guidance_test
+  SOURCES controllers/guidance_test.cpp ${PROJECT_SOURCE_DIR}/engine/vehicle_profile.cpp
+  LIBS swarm3d::controllers_base)
+swarm3d_add_test(consensus_test SOURCES controllers/consensus_test.cpp LIBS swarm3d::controllers_base)
+swarm3d_add_test(rendezvous_test SOURCES controllers/rendezvous_test.cpp LIBS swarm3d::controllers_base)
+swarm3d_add_test(registry_test SOURCES controllers/registry_test.cpp LIBS swarm3d::controllers)
+
+# controllers: grid search and Lévy search (ch. 3-5)
+swarm3d_add_test(grid_search_test SOURCES controllers/grid_search_test.cpp LIBS swarm3d::search)
+swarm3d_add_test(levy_search_test SOURCES controllers/levy_search_test.cpp LIBS swarm3d::search)
+
+# controllers: formation building (ch. 6)
+swarm3d_add_test(formation_config_test SOURCES controllers/formation_config_test.cpp LIBS swarm3d::formation)
+swarm3d_add_test(formation_test SOURCES controllers/formation_test.cpp LIBS swarm3d::formation)
+
+# scenarios: command-line helpers, outputs, loader, runner, `swarm3d run`
+swarm3d_add_test(cli_test SOURCES scenarios/cli_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(output_test SOURCES scenarios/output_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(loader_test SOURCES scenarios/loader_test.cpp LIBS swarm3d::scenarios)
+
+# engine: one executable per engine source file
+swarm3d_add_test(engine_region_test SOURCES engine/region_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_clock_test SOURCES engine/clock_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_comm_graph_test SOURCES engine/comm_graph_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_vehicle_test SOURCES engine/vehicle_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_targets_test SOURCES engine/targets_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_world_test SOURCES engine/world_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_bullet_abi_test SOURCES engine/bullet_abi_test.cpp LIBS swarm3d::bullet)
+swarm3d_add_test(coverage_test SOURCES controllers/coverage_test.cpp
+  LIBS swarm3d::coverage swarm3d::scenarios)
+swarm3d_add_test(formation_scenarios_test SOURCES scenarios/formation_scenarios_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(search_scenarios_test SOURCES scenarios/search_scenarios_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(runner_test SOURCES scenarios/runner_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(cmd_run_test SOURCES scenarios/cmd_run_test.cpp LIBS swarm3d::scenarios)
+target_compile_definitions(cmd_run_test PRIVATE SWARM3D_BINARY="$<TARGET_FILE:swarm3d>")
+add_dependencies(cmd_run_test swarm3d)
+
+# render/: the OSMesa renderer (headless; llvmpipe)
+if(SWARM3D_BUILD_RENDER)
+  swarm3d_add_test(render_camera_test SOURCES render/camera_test.cpp LIBS swarm3d::render)
+  swarm3d_add_test(render_frame_recorder_test SOURCES render/frame_recorder_test.cpp LIBS swarm3d::render)
+  swarm3d_add_test(render_mesh_test SOURCES render/mesh_test.cpp LIBS swarm3d::render)
+  swarm3d_add_test(render_osmesa_context_test SOURCES render/osmesa_context_test.cpp LIBS swarm3d::render)
+  swarm3d_add_test(render_overlay_test SOURCES render/overlay_test.cpp LIBS swarm3d::render)
+  swarm3d_add_test(render_png_writer_test SOURCES render/png_writer_test.cpp LIBS swarm3d::render)
+  swarm3d_add_test(render_scene_renderer_test SOURCES render/scene_renderer_test.cpp LIBS swarm3d::render)
+  swarm3d_add_test(render_video_test SOURCES render/video_test.cpp LIBS swarm3d::render)
+endif()
+
+# batch, tune and their statistics
+swarm3d_add_test(scenarios_stats_test SOURCES scenarios/stats_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(scenarios_batch_test SOURCES scenarios/batch_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(scenarios_tune_test SOURCES scenarios/tune_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(shape_formation_test SOURCES controllers/shape_formation_test.cpp LIBS swarm3d::coverage)

@@ -1,0 +1,202 @@
+// Milliseconds per 1280×720 frame for 100, 1 000 and 10 000 vehicles: drawing (scene + GL
+// finish + readback), the text overlay, and PNG encoding measured apart. llvmpipe renders on
+// its own threads, so each case also reports cpu_ms: the process's CPU time (all threads) per
+// frame, which a busy machine distorts less than the wall time.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <ctime>
+#include <filesystem>
+#include <vector>
+
+#include "engine/rng.h"
+#include "render/camera.h"
+#include "render/osmesa_context.h"
+#include "render/overlay.h"
+#include "render/png_writer.h"
+#include "render/scene_renderer.h"
+
+namespace {
+
+using namespace swarm3d;
+
+constexpr int kWidth = 1280;
+constexpr int kHeight = 720;
+constexpr int kTrailPoints = 20;
+
+// n vehicles uniform in a 100 m cube, linked when within 6 m, with trails and a grid of 512
+// vertices, half occupied
+struct Scene {
+  engine::Snapshot snapshot;
+  controllers::Overlay overlay;
+  render::TrailHistory trails;
+  scenarios::RenderSpec spec;
+};
+
+Scene MakeScene(int n) {
+  Scene scene;
+  engine::Snapshot& s = scene.snapshot;
+  s.region = {{0, 0, 0}, {100, 100, 100}};
+  s.sensing_range_m = 8;
+  engine::Rng rng(7);
+  for (int i = 0; i < n; ++i) {
+    engine::VehicleState v;
+    v.id.value = static_cast<uint32_t>(i);
+    v.pose.position_m = {rng.Uniform(5, 95), rng.Uniform(5, 95), rng.Uniform(5, 95)};
+    v.pose.yaw_rad = rng.Uniform(-3.1, 3.1);
+    s.vehicles.push_back(v);
+  }
+  // links: pairs within the comm range, found through a grid of cells one range wide
+  s.comm_range_m = 6;
+  constexpr int kCells = 17;
+  std::vector<std::vector<uint32_t>> cells(kCells * kCells * kCells);
+  auto cell_of = [&](const engine::Vec3& p, int d) {
+    return std::clamp(static_cast<int>(p[d] / s.comm_range_m), 0, kCells - 1);
+  };
+  for (const auto& v : s.vehicles) {
+    const engine::Vec3& p = v.pose.position_m;
+    cells[static_cast<size_t>((cell_of(p, 0) * kCells + cell_of(p, 1)) * kCells + cell_of(p, 2))]
+        .push_back(v.id.value);
+  }
+  for (const auto& v : s.vehicles) {
+    const engine::Vec3& p = v.pose.position_m;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const int cx = cell_of(p, 0) + dx, cy = cell_of(p, 1) + dy, cz = cell_of(p, 2) + dz;
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= kCells || cy >= kCells || cz >= kCells) continue;
+          for (uint32_t j : cells[static_cast<size_t>((cx * kCells + cy) * kCells + cz)]) {
+            if (j > v.id.value &&
+                engine::Distance(p, s.vehicles[j].pose.position_m) < s.comm_range_m) {
+              s.links.emplace_back(v.id.value, j);
+            }
+          }
+        }
+      }
+    }
+  }
+  std::sort(s.links.begin(), s.links.end());
+  for (int i = 0; i < 10; ++i) {
+    engine::TargetState t;
+    t.id.value = static_cast<uint32_t>(i);
+    t.position_m = {rng.Uniform(0, 100), rng.Uniform(0, 100), rng.Uniform(0, 100)};
+    t.found = i % 2 == 0;
+    s.targets.push_back(t);
+  }
+  for (int x = 0; x < 8; ++x) {
+    for (int y = 0; y < 8; ++y) {
+      for (int z = 0; z < 8; ++z) {
+        scene.overlay.points.push_back(
+            {{6.25 + 12.5 * x, 6.25 + 12.5 * y, 6.25 + 12.5 * z},
+             (x + y + z) % 2 == 0 ? controllers::OverlayPoint::Style::kOccupied
+                                  : controllers::OverlayPoint::Style::kVacant});
+      }
+    }
+  }
+  // trails: the vehicles drifting along their headings
+  engine::Snapshot moving = s;
+  for (int k = 0; k < kTrailPoints; ++k) {
+    for (auto& v : moving.vehicles) v.pose.position_m += engine::Centreline(v.pose) * 0.5;
+    scene.trails.Record(moving, kTrailPoints);
+  }
+  s = moving;
+  scene.spec.width = kWidth;
+  scene.spec.height = kHeight;
+  return scene;
+}
+
+render::OsmesaContext& Context() {
+  static render::OsmesaContext context(kWidth, kHeight);
+  return context;
+}
+
+render::SceneRenderer& Renderer(bool multisample) {
+  static render::SceneRenderer single(Context(), false);
+  static render::SceneRenderer msaa(Context(), true);
+  return multisample ? msaa : single;
+}
+
+// process CPU time of all threads, in milliseconds
+double ProcessCpuMs() { return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+void ReportCpu(benchmark::State& state, double start_ms) {
+  state.counters["cpu_ms"] = (ProcessCpuMs() - start_ms) / static_cast<double>(state.iterations());
+}
+
+render::Image RenderFrame(const Scene& scene, bool multisample = false) {
+  const render::Camera camera = render::FrameCamera(scene.spec, scene.snapshot);
+  Renderer(multisample).Draw(scene.snapshot, scene.overlay, camera, scene.spec, &scene.trails);
+  render::Image image;
+  image.width = kWidth;
+  image.height = kHeight;
+  Context().ReadRgb(image.rgb);
+  return image;
+}
+
+void BM_Draw(benchmark::State& state) {
+  const Scene scene = MakeScene(static_cast<int>(state.range(0)));
+  const double start_ms = ProcessCpuMs();
+  for (auto _ : state) {
+    render::Image image = RenderFrame(scene);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  ReportCpu(state, start_ms);
+  state.counters["links"] = static_cast<double>(scene.snapshot.links.size());
+}
+BENCHMARK(BM_Draw)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// the same with 4× multisampling, an option of the renderer for mesh scenes
+void BM_DrawMultisampled(benchmark::State& state) {
+  const Scene scene = MakeScene(static_cast<int>(state.range(0)));
+  const double start_ms = ProcessCpuMs();
+  for (auto _ : state) {
+    render::Image image = RenderFrame(scene, true);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  ReportCpu(state, start_ms);
+}
+BENCHMARK(BM_DrawMultisampled)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// the vehicles alone (no sensing spheres, trails, links or grid): the instancing cost
+void BM_DrawVehiclesOnly(benchmark::State& state) {
+  Scene scene = MakeScene(static_cast<int>(state.range(0)));
+  scene.spec.show_sensing = scene.spec.show_trails = false;
+  scene.spec.show_links = scene.spec.show_grid = false;
+  const double start_ms = ProcessCpuMs();
+  for (auto _ : state) {
+    render::Image image = RenderFrame(scene);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  ReportCpu(state, start_ms);
+}
+BENCHMARK(BM_DrawVehiclesOnly)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_Hud(benchmark::State& state) {
+  const Scene scene = MakeScene(100);
+  const render::Image frame = RenderFrame(scene);
+  render::TextOverlay title(render::kDefaultFontPath, 23);
+  render::TextOverlay body(render::kDefaultFontPath, 17);
+  for (auto _ : state) {
+    render::Image image = frame;
+    render::DrawHud(image, title, body, "coverage_to", {"round 12  ·  t = 34.50 s", "occupancy 87.0 %"},
+                    render::Legend(scene.snapshot, scene.overlay, scene.spec));
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+}
+BENCHMARK(BM_Hud)->Unit(benchmark::kMillisecond);
+
+void BM_EncodePng(benchmark::State& state) {
+  const render::Image frame = RenderFrame(MakeScene(static_cast<int>(state.range(0))));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "swarm3d_bench_render.png").string();
+  const double start_ms = ProcessCpuMs();
+  for (auto _ : state) render::WritePng(path, frame);
+  ReportCpu(state, start_ms);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_EncodePng)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,588 @@
+#include "controllers/coverage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <tuple>
+
+#include "controllers/consensus.h"
+
+namespace swarm3d::controllers {
+namespace {
+
+// a vehicle within this fraction of R_s of a vertex is on it (vertex spacing is ≥ 1.15 R_s)
+constexpr double kOnVertexFraction = 0.3;
+// how far from a wall a vehicle holds a vertex that lies beyond it, m
+constexpr double kWallClearance_m = 0.5;
+// points of the fixed covered-volume sample
+constexpr int kCoveredSamples = 2000;
+
+const char* RuleName(SpreadRule r) { return r == SpreadRule::kExclusive ? "exclusive" : "literal"; }
+const char* SetName(VertexSet s) { return s == VertexSet::kInside ? "inside" : "covering"; }
+const char* NeighbourhoodName(Neighbourhood n) {
+  return n == Neighbourhood::kFace ? "face"
+                                   : (n == Neighbourhood::kNearest ? "nearest" : "index27");
+}
+
+}  // namespace
+
+SpreadAgent::SpreadAgent(const SpreadParams& params, TargetVertices targets)
+    : params_(params), targets_fn_(std::move(targets)) {}
+
+void SpreadAgent::Reset(const AgentContext& context) {
+  context_ = context;
+  guidance_ = Guidance(context.profile, params_.guidance);
+  rng_ = context.Stream();
+  stage_ = SpreadStage::kConsensus;
+  has_seed_ = false;
+  seed_m_ = {};
+  yaw_rad_ = pitch_rad_ = 0.0;
+  agreed_rounds_ = 0;
+  vertex_ = {};
+  goal_m_ = {};
+  targets_.clear();
+  has_claim_ = false;
+  claim_ = {};
+  known_claims_.clear();
+  hearers_.clear();
+}
+
+Lattice SpreadAgent::CurrentLattice() const {
+  return Lattice(params_.grid, context_.sensing_range_m, GridFrame{seed_m_, yaw_rad_, pitch_rad_});
+}
+
+Decision SpreadAgent::Step(const Observation& o) {
+  Decision decision;
+  // the seed starts at the vehicle's own position, the frame at its own heading
+  if (!has_seed_) {
+    seed_m_ = o.self.pose.position_m;
+    if (params_.agree_orientation) {
+      yaw_rad_ = o.self.pose.yaw_rad;
+      pitch_rad_ = o.self.pose.pitch_rad;
+    }
+    goal_m_ = seed_m_;
+    has_seed_ = true;
+  }
+  if (o.round_start) {
+    auto out = std::make_shared<SpreadMessage>();
+    if (stage_ == SpreadStage::kConsensus) {
+      ConsensusRound(o, *out);
+    } else {
+      SpreadRound(o, *out);
+    }
+    decision.broadcast = std::move(out);
+  }
+  bool arrived = false;
+  decision.command = guidance_.Steer(o.self, goal_m_, context_.dt_s, arrived);
+  decision.at_goal = arrived;
+  return decision;
+}
+
+void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
+  std::vector<Vec3> seeds;
+  std::vector<double> yaws, pitches;
+  std::vector<SpreadClaim> heard;
+  for (const Message& m : o.inbox) {
+    const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
+    if (p == nullptr) continue;
+    seeds.push_back(p->seed_m);
+    yaws.push_back(p->yaw_rad);
+    pitches.push_back(p->pitch_rad);
+    if (p->has_claim) heard.push_back(p->claim);
+  }
+  // eq. cons1: the seed becomes the average of own and neighbours' seeds
+  const Vec3 before = seed_m_;
+  seed_m_ = ConsensusAverage(seed_m_, seeds);
+  // eq. "common": the frame's yaw and pitch by the same averaging (circular, so ±π is harmless)
+  double turned_rad = 0.0;
+  if (params_.agree_orientation) {
+    const double yaw = CircularMean(yaw_rad_, yaws);
+    const double pitch = CircularMean(pitch_rad_, pitches);
+    turned_rad = std::max(std::abs(engine::WrapAngle(yaw - yaw_rad_)),
+                          std::abs(engine::WrapAngle(pitch - pitch_rad_)));
+    for (size_t j = 0; j < yaws.size(); ++j) {
+      turned_rad = std::max({turned_rad, std::abs(engine::WrapAngle(yaws[j] - yaw)),
+                             std::abs(engine::WrapAngle(pitches[j] - pitch))});
+    }
+    yaw_rad_ = yaw;
+    pitch_rad_ = pitch;
+  }
+  // agreement, decided locally: own change and every neighbour's seed within the tolerance (an
+  // angle counts by the displacement it causes one R_s away), for several rounds in a row
+  const double tol = params_.agreement_tolerance_m;
+  bool agreed = Distance(before, seed_m_) <= tol && turned_rad * context_.sensing_range_m <= tol;
+  for (const Vec3& s : seeds) agreed = agreed && Distance(s, seed_m_) <= tol;
+  agreed_rounds_ = agreed ? agreed_rounds_ + 1 : 0;
+
+  // eq. cons2: move to the nearest vertex of the grid the current seed defines
+  const Lattice lattice = CurrentLattice();
+  vertex_ = lattice.Nearest(o.self.pose.position_m);
+  goal_m_ = Reachable(lattice.Position(vertex_));
+  if (agreed_rounds_ >= params_.agreement_rounds) EnterSpreading(o);
+
+  out.stage = stage_;
+  out.seed_m = seed_m_;
+  out.yaw_rad = yaw_rad_;
+  out.pitch_rad = pitch_rad_;
+  out.vertex = VertexKey(vertex_);
+  out.previous_m = o.self.pose.position_m;
+  out.relayed = std::move(heard);
+  out.heard_only_spreading = false;
+}
+
+void SpreadAgent::EnterSpreading(const Observation& o) {
+  const Lattice lattice = CurrentLattice();
+  const std::vector<VertexIndex> targets = targets_fn_(lattice, context_.region);
+  for (const VertexIndex& v : targets) targets_.insert(VertexKey(v));
+  if (!params_.agree_orientation || targets.empty()) {
+    stage_ = SpreadStage::kSpread;
+    return;
+  }
+  // St2 (ch. 2.4): move to the closest vertex of the grid inside the shape
+  double best = std::numeric_limits<double>::infinity();
+  for (const VertexIndex& v : targets) {
+    const double d = Distance(lattice.Position(v), o.self.pose.position_m);
+    if (d < best) {
+      best = d;
+      vertex_ = v;
+    }
+  }
+  goal_m_ = Reachable(lattice.Position(vertex_));
+  stage_ = SpreadStage::kRelocate;
+}
+
+Vec3 SpreadAgent::Reachable(const Vec3& p) const {
+  // a vertex beyond a wall is flown to as near as the wall allows, so the vehicle arrives
+  return context_.region.Clamp(p, context_.profile.radius_m + kWallClearance_m);
+}
+
+bool SpreadAgent::Covered(const Vec3& q, const Vec3& self_m) const {
+  const double reach = context_.comm_range_m - params_.comm_margin_m;
+  if (Distance(self_m, q) <= reach) return true;
+  for (const Vec3& h : hearers_) {
+    if (Distance(h, q) <= reach) return true;
+  }
+  return false;
+}
+
+void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
+  if (stage_ == SpreadStage::kRelocate) stage_ = SpreadStage::kSpread;
+  const Lattice lattice = CurrentLattice();
+  const uint64_t now = o.round;
+
+  // what the messages tell: occupied vertices, claims (direct and relayed), who could relay
+  std::set<uint64_t> occupied;
+  std::vector<SpreadClaim> heard;
+  bool senders_spreading = true;  // every sender heard is spreading
+  bool only_spreading = true;     // ... and so is every sender they heard
+  hearers_.clear();
+  for (const Message& m : o.inbox) {
+    const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
+    if (p == nullptr) continue;
+    hearers_.push_back(p->previous_m);
+    if (p->stage == SpreadStage::kSpread) {
+      occupied.insert(p->vertex);
+    } else {
+      senders_spreading = false;
+    }
+    only_spreading = only_spreading && p->heard_only_spreading;
+    if (p->has_claim) heard.push_back(p->claim);
+    known_claims_.insert(known_claims_.end(), p->relayed.begin(), p->relayed.end());
+  }
+  known_claims_.insert(known_claims_.end(), heard.begin(), heard.end());
+  only_spreading = only_spreading && senders_spreading;
+  // keep the claims of the last few rounds, each once
+  std::erase_if(known_claims_, [&](const SpreadClaim& c) { return c.round + 3 < now; });
+  std::sort(known_claims_.begin(), known_claims_.end(),
+            [](const SpreadClaim& a, const SpreadClaim& b) {
+              return std::tie(a.round, a.from) < std::tie(b.round, b.from);
+            });
+  known_claims_.erase(std::unique(known_claims_.begin(), known_claims_.end(),
+                                  [](const SpreadClaim& a, const SpreadClaim& b) {
+                                    return a.round == b.round && a.from == b.from;
+                                  }),
+                      known_claims_.end());
+
+  const Vec3 here_m = lattice.Position(vertex_);
+  const uint64_t here = VertexKey(vertex_);
+  const bool on_target = targets_.count(here) != 0;
+  const double reach = context_.comm_range_m - params_.comm_margin_m;
+  bool moved = false;
+
+  // exclusive entry: a claim made two rounds ago is decided now. It enters when the vertex is
+  // still vacant, every sender heard (and every sender they heard) is spreading, its ticket is
+  // the lowest of that round's claims for the vertex (heard directly last round, or relayed this
+  // round), and every vertex a rival could have claimed from is within R_c of this vehicle or of
+  // a relay it heard this round, so no rival's claim can have gone unheard.
+  if (params_.rule == SpreadRule::kExclusive && has_claim_ && claim_.round + 2 <= now) {
+    bool enter = claim_.round + 2 == now && occupied.count(claim_.vertex) == 0 && only_spreading;
+    for (const SpreadClaim& c : known_claims_) {
+      if (!enter) break;
+      if (c.vertex != claim_.vertex || c.round != claim_.round || c.from == claim_.from) continue;
+      enter = std::tie(claim_.ticket, claim_.from) < std::tie(c.ticket, c.from);
+    }
+    const VertexIndex u = VertexFromKey(claim_.vertex);
+    for (const VertexIndex& q : lattice.Neighbours(u, params_.neighbourhood)) {
+      if (!enter) break;
+      const Vec3 qm = lattice.Position(q);
+      // the walls keep every vehicle in the region, and the vertex a vehicle holds is its
+      // nearest, so no rival can sit on a vertex farther than R_s from the region
+      const bool reachable = Distance(qm, context_.region.Clamp(qm)) <= context_.sensing_range_m;
+      if (q == vertex_ || !reachable) continue;
+      enter = Covered(qm, here_m);
+    }
+    has_claim_ = false;
+    if (enter) {
+      vertex_ = u;
+      moved = true;
+    }
+  }
+
+  // eq. "random coverage": S = own vertex and its unoccupied neighbours of the target set, each
+  // picked with probability 1/|S|; a vehicle off the target set must leave its vertex
+  if (!moved && !has_claim_) {
+    std::vector<VertexIndex> choices;
+    if (on_target) choices.push_back(vertex_);
+    for (const VertexIndex& u : lattice.Neighbours(vertex_, params_.neighbourhood)) {
+      const uint64_t key = VertexKey(u);
+      if (targets_.count(key) == 0 || occupied.count(key) != 0) continue;
+      if (params_.rule == SpreadRule::kExclusive) {
+        // a vacancy must be near enough that its occupant would be heard, and not claimed by
+        // an older claim still to be decided (one decided now shows as occupied when this one
+        // is decided, so it does not block: a claimant that keeps losing cannot starve others)
+        if (Distance(lattice.Position(u), here_m) > reach) continue;
+        const bool pending =
+            std::any_of(known_claims_.begin(), known_claims_.end(),
+                        [&](const SpreadClaim& c) { return c.vertex == key && c.round + 2 > now; });
+        if (pending) continue;
+      }
+      choices.push_back(u);
+    }
+    if (!choices.empty()) {
+      const VertexIndex pick = choices[rng_.UniformInt(choices.size())];
+      if (!(pick == vertex_)) {
+        if (params_.rule == SpreadRule::kLiteral) {
+          vertex_ = pick;
+          moved = true;
+        } else {
+          has_claim_ = true;
+          claim_ = SpreadClaim{context_.id.value, VertexKey(pick), now, rng_.Next()};
+        }
+      }
+    } else if (!on_target) {
+      // off the target set with no vacancy in reach: step to the neighbour off the set nearest
+      // the region's centre (vertices off the set hold any number of vehicles)
+      const Vec3 centre = context_.region.Center();
+      double best = Distance(here_m, centre);
+      for (const VertexIndex& u : lattice.Neighbours(vertex_, params_.neighbourhood)) {
+        if (targets_.count(VertexKey(u)) != 0) continue;
+        const double d = Distance(lattice.Position(u), centre);
+        if (d < best) {
+          best = d;
+          vertex_ = u;
+          moved = true;
+        }
+      }
+    }
+  }
+  goal_m_ = Reachable(lattice.Position(vertex_));
+
+  out.stage = stage_;
+  out.seed_m = seed_m_;
+  out.yaw_rad = yaw_rad_;
+  out.pitch_rad = pitch_rad_;
+  out.vertex = VertexKey(vertex_);
+  out.previous_m = o.self.pose.position_m;
+  out.has_claim = has_claim_ && claim_.round == now;
+  out.claim = claim_;
+  out.relayed = std::move(heard);
+  out.heard_only_spreading = senders_spreading;
+}
+
+CoverageAlgorithm::CoverageAlgorithm(const SpreadParams& params, TargetVertices targets,
+                                     const RunContext& run)
+    : params_(params), targets_fn_(std::move(targets)), run_(run) {
+  // a fixed sample of the region for the covered-volume share
+  engine::Rng rng(run.world.seed, run.world.trial, engine::StreamKind::kEvaluator, 0);
+  samples_m_.reserve(kCoveredSamples);
+  for (int i = 0; i < kCoveredSamples; ++i) samples_m_.push_back(rng.InBox(run.world.region));
+}
+
+RoundRule CoverageAlgorithm::Rounds() const {
+  RoundRule rule;
+  rule.kind = RoundRule::Kind::kArrival;
+  rule.timeout_s = params_.round_timeout_s;
+  return rule;
+}
+
+std::unique_ptr<Agent> CoverageAlgorithm::MakeAgent(VehicleId) {
+  return std::make_unique<SpreadAgent>(params_, targets_fn_);
+}
+
+std::vector<std::string> CoverageAlgorithm::MetricColumns() const {
+  return {"occupied",           "occupancy_pct", "covered_share",
+          "agreement_spread_m", "spreading",     "shared"};
+}
+
+SpreadMeasures CoverageAlgorithm::Measure(const engine::Snapshot& snapshot,
+                                          std::span<Agent* const> agents) {
+  SpreadMeasures m;
+  // the reference grid: the lowest-id live spreading agent's, else the lowest-id live agent's
+  const SpreadAgent* reference = nullptr;
+  std::vector<Vec3> seeds;
+  const size_t n = std::min(snapshot.vehicles.size(), agents.size());
+  for (size_t i = 0; i < n; ++i) {
+    const auto* a = dynamic_cast<const SpreadAgent*>(agents[i]);
+    if (a == nullptr || !snapshot.vehicles[i].alive || !a->has_seed()) continue;
+    ++m.live;
+    seeds.push_back(a->seed_m());
+    if (a->stage() == SpreadStage::kSpread) ++m.spreading;
+    const bool better = reference == nullptr || (a->stage() == SpreadStage::kSpread &&
+                                                 reference->stage() != SpreadStage::kSpread);
+    if (better) reference = a;
+  }
+  overlay_.clear();
+  if (reference == nullptr) return m;
+  // agreement spread of the consensus seeds
+  Vec3 mean;
+  for (const Vec3& s : seeds) mean += s;
+  mean = mean / static_cast<double>(seeds.size());
+  for (const Vec3& s : seeds)
+    m.agreement_spread_m = std::max(m.agreement_spread_m, Distance(s, mean));
+
+  // occupancy of the reference grid's target set, from where the vehicles really are
+  const Lattice lattice = reference->CurrentLattice();
+  const std::vector<VertexIndex> targets = targets_fn_(lattice, snapshot.region);
+  std::map<uint64_t, int> holders;
+  for (const VertexIndex& v : targets) holders[VertexKey(v)] = 0;
+  // a vehicle holds the target vertex whose flying goal (the vertex, or the point off the wall
+  // nearest it when it lies beyond a wall) is nearest, if within the on-vertex tolerance
+  const double on_vertex_m = kOnVertexFraction * snapshot.sensing_range_m;
+  const double clearance_m = run_.world.profile.radius_m + kWallClearance_m;
+  for (size_t i = 0; i < n; ++i) {
+    if (!snapshot.vehicles[i].alive) continue;
+    const Vec3& p = snapshot.vehicles[i].pose.position_m;
+    const VertexIndex nearest = lattice.Nearest(p);
+    std::vector<VertexIndex> candidates = lattice.Neighbours(nearest, Neighbourhood::kIndex27);
+    candidates.push_back(nearest);
+    auto held = holders.end();
+    double best = on_vertex_m;
+    for (const VertexIndex& v : candidates) {
+      auto it = holders.find(VertexKey(v));
+      if (it == holders.end()) continue;
+      const double d = Distance(snapshot.region.Clamp(lattice.Position(v), clearance_m), p);
+      if (d <= best) {
+        best = d;
+        held = it;
+      }
+    }
+    if (held == holders.end()) {
+      ++m.off_target;
+    } else {
+      ++held->second;
+    }
+  }
+  m.vertices = targets.size();
+  for (const VertexIndex& v : targets) {
+    const int h = holders[VertexKey(v)];
+    m.occupied += h > 0;
+    if (h > 1) m.shared += static_cast<uint64_t>(h);
+    overlay_.push_back({snapshot.region.Clamp(lattice.Position(v), clearance_m),
+                        h > 0 ? OverlayPoint::Style::kOccupied : OverlayPoint::Style::kVacant});
+  }
+  return m;
+}
+
+bool CoverageAlgorithm::Full(const SpreadMeasures& m) const {
+  return m.vertices > 0 && m.spreading == m.live && m.occupied == m.vertices;
+}
+
+void CoverageAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Agent* const> agents,
+                                 std::vector<double>& row) {
+  last_ = Measure(snapshot, agents);
+  // covered volume: share of the fixed sample within R_s of a live vehicle
+  const double rs2 = snapshot.sensing_range_m * snapshot.sensing_range_m;
+  uint64_t covered = 0;
+  for (const Vec3& s : samples_m_) {
+    for (const engine::VehicleState& v : snapshot.vehicles) {
+      if (v.alive && SquaredNorm(v.pose.position_m - s) <= rs2) {
+        ++covered;
+        break;
+      }
+    }
+  }
+  const double occupancy =
+      last_.vertices == 0 ? 0.0 : static_cast<double>(last_.occupied) / last_.vertices;
+  row.push_back(static_cast<double>(last_.occupied));
+  row.push_back(100.0 * occupancy);
+  row.push_back(samples_m_.empty() ? 0.0 : static_cast<double>(covered) / samples_m_.size());
+  row.push_back(last_.agreement_spread_m);
+  row.push_back(last_.spreading);
+  row.push_back(static_cast<double>(last_.shared));
+
+  if (consensus_rounds_ < 0 && last_.live > 0 && last_.spreading == last_.live) {
+    consensus_rounds_ = static_cast<int64_t>(snapshot.round);
+  }
+  if (!full_ && Full(last_)) {
+    full_ = true;
+    rounds_to_full_ = snapshot.round;
+    seconds_to_full_ = snapshot.time_s;
+  }
+  // intruders: when each was first detected
+  intruder_detect_s_.clear();
+  intruders_pending_ = false;
+  for (const engine::TargetState& t : snapshot.targets) {
+    if (t.kind != engine::TargetKind::kIntruder) continue;
+    intruder_detect_s_.push_back(t.found ? t.first_detect_time_s : -1.0);
+    intruders_pending_ = intruders_pending_ || !t.found;
+  }
+}
+
+bool CoverageAlgorithm::Finished() const { return full_ && !intruders_pending_; }
+
+Summary CoverageAlgorithm::Summarize() const {
+  const double occupancy =
+      last_.vertices == 0 ? 0.0 : static_cast<double>(last_.occupied) / last_.vertices;
+  Summary s = {{"vertices", static_cast<int64_t>(last_.vertices)},
+               {"occupancy", occupancy},
+               {"rounds_to_full", full_ ? static_cast<int64_t>(rounds_to_full_) : int64_t{-1}},
+               {"seconds_to_full", seconds_to_full_},
+               {"consensus_rounds", consensus_rounds_},
+               {"shared_vehicles", static_cast<int64_t>(last_.shared)},
+               {"grid", std::string(GridName(params_.grid))},
+               {"set", std::string(SetName(params_.set))},
+               {"neighbourhood", std::string(NeighbourhoodName(params_.neighbourhood))},
+               {"rule", std::string(RuleName(params_.rule))}};
+  if (!intruder_detect_s_.empty()) s.push_back({"intruder_first_detect_s", intruder_detect_s_});
+  return s;
+}
+
+Overlay CoverageAlgorithm::Draw(const engine::Snapshot&) const {
+  Overlay overlay;
+  overlay.points = overlay_;
+  const double occupancy =
+      last_.vertices == 0 ? 0.0 : static_cast<double>(last_.occupied) / last_.vertices;
+  char headline[64];
+  std::snprintf(headline, sizeof headline, "occupancy %.1f %%", 100.0 * occupancy);
+  overlay.headline = headline;
+  return overlay;
+}
+
+bool ParseSpreadRule(std::string_view name, SpreadRule& rule) {
+  if (name == "exclusive")
+    rule = SpreadRule::kExclusive;
+  else if (name == "literal")
+    rule = SpreadRule::kLiteral;
+  else
+    return false;
+  return true;
+}
+
+bool ParseVertexSet(std::string_view name, VertexSet& set) {
+  if (name == "inside")
+    set = VertexSet::kInside;
+  else if (name == "covering")
+    set = VertexSet::kCovering;
+  else
+    return false;
+  return true;
+}
+
+std::vector<ParamSpec> SpreadParamSpecs() {
+  const auto choice = [](std::string key, std::string def, std::string doc,
+                         std::vector<std::string> choices) {
+    ParamSpec p;
+    p.key = std::move(key);
+    p.kind = ParamKind::kChoice;
+    p.default_value = std::move(def);
+    p.doc = std::move(doc);
+    p.choices = std::move(choices);
+    return p;
+  };
+  const auto number = [](std::string key, double def, std::string doc, bool positive) {
+    ParamSpec p;
+    p.key = std::move(key);
+    p.kind = ParamKind::kNumber;
+    p.default_value = def;
+    p.doc = std::move(doc);
+    p.min = 0.0;
+    p.min_exclusive = positive;
+    return p;
+  };
+  ParamSpec rounds;
+  rounds.key = "agreement_rounds";
+  rounds.kind = ParamKind::kInt;
+  rounds.default_value = int64_t{3};
+  rounds.doc = "consecutive agreed rounds before an agent starts spreading";
+  rounds.min = 1.0;
+  return {
+      choice("grid", "truncated_octahedron", "space-filling grid of the vertices",
+             {"truncated_octahedron", "cube", "hexagonal_prism", "rhombic_dodecahedron"}),
+      choice("set", "inside",
+             "target vertices: inside (the thesis's V ∩ M) or covering (every cell meeting M)",
+             {"inside", "covering"}),
+      choice("neighbourhood", "face", "neighbour vertices a vehicle may spread to",
+             {"face", "nearest", "index27"}),
+      choice("rule", "exclusive",
+             "exclusive: one newcomer per vertex per round; literal: the thesis's rule as written",
+             {"exclusive", "literal"}),
+      number("agreement_tolerance_m", 0.05, "consensus seeds within this count as agreed, m", true),
+      rounds,
+      number("comm_margin_m", 1.0, "slack taken off R_c when judging who is in range, m", false),
+      number("arrival_tolerance_m", 0.5, "guidance arrival tolerance, m", true),
+      number("round_timeout_s", 60.0, "a round ends after this even if not all arrived, s", true),
+  };
+}
+
+SpreadParams SpreadParamsFrom(const ParamSet& set) {
+  SpreadParams p;
+  if (!ParseGridKind(set.Choice("grid"), p.grid)) throw ParamError("grid", "unknown grid");
+  if (!ParseVertexSet(set.Choice("set"), p.set)) throw ParamError("set", "unknown vertex set");
+  if (!ParseNeighbourhood(set.Choice("neighbourhood"), p.neighbourhood)) {
+    throw ParamError("neighbourhood", "unknown neighbourhood");
+  }
+  if (!ParseSpreadRule(set.Choice("rule"), p.rule)) throw ParamError("rule", "unknown rule");
+  p.agreement_tolerance_m = set.Number("agreement_tolerance_m");
+  p.agreement_rounds = static_cast<int>(set.Int("agreement_rounds"));
+  p.comm_margin_m = set.Number("comm_margin_m");
+  p.guidance.arrival_tolerance_m = set.Number("arrival_tolerance_m");
+  p.round_timeout_s = set.Number("round_timeout_s");
+  return p;
+}
+
+AlgorithmInfo CoverageAlgorithmInfo() {
+  AlgorithmInfo info;
+  info.name = "coverage";
+  info.doc = "complete sensing coverage: consensus on a grid (eqs. cons1-2), then random spreading";
+  info.params = SpreadParamSpecs();
+  info.make = [](const ParamSet& set, const RunContext& run) -> std::unique_ptr<Algorithm> {
+    const SpreadParams params = SpreadParamsFrom(set);
+    const VertexSet vertex_set = params.set;
+    TargetVertices targets = [vertex_set](const Lattice& lattice, const engine::Box& region) {
+      return lattice.VerticesIn(region, vertex_set);
+    };
+    // load-time warnings: connectivity of the grid, and enough vehicles for its vertices
+    const engine::WorldConfig& w = run.world;
+    const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.region.Center()});
+    const double ratio = w.comms.range_m / w.sensing.range_m;
+    if (ratio < probe.RequiredCommRatio()) {
+      std::fprintf(stderr,
+                   "warning: coverage: R_c/R_s = %.3f is below the %.3f the %s grid needs for a "
+                   "connected network\n",
+                   ratio, probe.RequiredCommRatio(), std::string(GridName(params.grid)).c_str());
+    }
+    const size_t needed = targets(probe, w.region).size();
+    if (w.vehicle_count < needed) {
+      std::fprintf(stderr,
+                   "warning: coverage: %u vehicles for about %zu %s vertices; full coverage "
+                   "needs at least %zu vehicles\n",
+                   w.vehicle_count, needed, SetName(params.set), needed);
+    }
+    return std::make_unique<CoverageAlgorithm>(params, std::move(targets), run);
+  };
+  return info;
+}
+
+}  // namespace swarm3d::controllers

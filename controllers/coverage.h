@@ -1,0 +1,181 @@
+// Complete sensing coverage of thesis ch. 2: consensus on a common grid (eqs. cons1, cons2, and
+// "common" for the frame when shapes need it), then random spreading into vacant neighbour
+// vertices (eq. "random coverage") until every vertex of a target set is occupied.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <set>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "controllers/agent.h"
+#include "controllers/algorithm.h"
+#include "controllers/guidance.h"
+#include "controllers/lattice.h"
+#include "controllers/registry.h"
+
+namespace swarm3d::controllers {
+
+/// How spreading agents enter vacant vertices.
+enum class SpreadRule {
+  kExclusive,  ///< a vertex takes at most one newcomer per round (claims with random tickets)
+  kLiteral,    ///< the thesis's rule: every agent moves at once, several may enter one vertex
+};
+
+struct SpreadParams {
+  GridKind grid = GridKind::kTruncatedOctahedron;
+  VertexSet set = VertexSet::kInside;
+  Neighbourhood neighbourhood = Neighbourhood::kFace;
+  SpreadRule rule = SpreadRule::kExclusive;
+  bool agree_orientation = false;       ///< also agree on yaw and pitch (eq. "common", shapes)
+  double agreement_tolerance_m = 0.05;  ///< seeds within this count as agreed, m
+  int agreement_rounds = 3;             ///< consecutive agreed rounds before spreading
+  double comm_margin_m = 1.0;           ///< slack on R_c for vehicles not exactly on a vertex, m
+  double round_timeout_s = 60.0;        ///< a round ends after this even if some are not there
+  GuidanceParams guidance;
+};
+
+/// The target vertex set of the agreed grid (coverage: the region's; shapes: the shape's).
+using TargetVertices = std::function<std::vector<VertexIndex>(const Lattice&, const engine::Box&)>;
+
+/// A claim to enter a vacant vertex in the round two after it was made.
+struct SpreadClaim {
+  uint32_t from = 0;    ///< claimant's vehicle id
+  uint64_t vertex = 0;  ///< VertexKey of the claimed vertex
+  uint64_t round = 0;   ///< round the claim was made in
+  uint64_t ticket = 0;  ///< random; the lowest ticket of a round wins the vertex
+};
+
+enum class SpreadStage : uint8_t { kConsensus, kRelocate, kSpread };
+
+/// What a coverage or shape agent broadcasts each round.
+struct SpreadMessage : MessagePayload {
+  SpreadStage stage = SpreadStage::kConsensus;
+  Vec3 seed_m;             ///< grid seed q_i (eq. cons1), after this round's update
+  double yaw_rad = 0.0;    ///< frame yaw ψ_i (eq. "common")
+  double pitch_rad = 0.0;  ///< frame pitch θ_i (eq. "common")
+  uint64_t vertex = 0;     ///< VertexKey of the vertex it occupies at the end of this round
+  Vec3 previous_m;         ///< where it was at this round's start (the relay's hearing point)
+  bool has_claim = false;
+  SpreadClaim claim;                 ///< its own claim made this round
+  std::vector<SpreadClaim> relayed;  ///< claims it heard this round (two-hop information)
+  bool heard_only_spreading = true;  ///< every sender it heard this round was spreading
+};
+
+/// One vehicle's coverage/shape controller: consensus, (relocation), spreading.
+class SpreadAgent : public Agent {
+ public:
+  SpreadAgent(const SpreadParams& params, TargetVertices targets);
+
+  void Reset(const AgentContext& context) override;
+  Decision Step(const Observation& observation) override;
+
+  SpreadStage stage() const { return stage_; }
+  const Vec3& seed_m() const { return seed_m_; }
+  double yaw_rad() const { return yaw_rad_; }
+  double pitch_rad() const { return pitch_rad_; }
+  /// The grid the agent uses now (its current seed and frame).
+  Lattice CurrentLattice() const;
+  /// The vertex the agent is at or flying to (valid in kRelocate and kSpread).
+  VertexIndex vertex() const { return vertex_; }
+  bool has_seed() const { return has_seed_; }
+
+ private:
+  void ConsensusRound(const Observation& o, SpreadMessage& out);
+  void SpreadRound(const Observation& o, SpreadMessage& out);
+  void EnterSpreading(const Observation& o);
+  /// The point of the region (off its walls) nearest a vertex position: the flying goal.
+  Vec3 Reachable(const Vec3& p) const;
+  /// Whether a claim made from vertex position q would have reached this agent (directly, or
+  /// relayed by a sender it heard this round).
+  bool Covered(const Vec3& q, const Vec3& self_m) const;
+
+  SpreadParams params_;
+  TargetVertices targets_fn_;
+  AgentContext context_;
+  Guidance guidance_;
+  engine::Rng rng_{0};
+  SpreadStage stage_ = SpreadStage::kConsensus;
+  bool has_seed_ = false;
+  Vec3 seed_m_;
+  double yaw_rad_ = 0.0, pitch_rad_ = 0.0;
+  int agreed_rounds_ = 0;
+  VertexIndex vertex_;
+  Vec3 goal_m_;
+  std::set<uint64_t> targets_;  ///< VertexKeys of the target set, fixed once spreading
+  bool has_claim_ = false;
+  SpreadClaim claim_;
+  std::vector<SpreadClaim> known_claims_;  ///< claims heard (direct and relayed), recent rounds
+  /// where this round's senders were when they heard last round's claims (relay points)
+  std::vector<Vec3> hearers_;
+};
+
+/// What the evaluator measures at a round end.
+struct SpreadMeasures {
+  uint64_t vertices = 0;    ///< target vertices of the reference grid
+  uint64_t occupied = 0;    ///< target vertices with a live vehicle on them
+  uint64_t shared = 0;      ///< live vehicles on a target vertex another vehicle also holds
+  uint64_t off_target = 0;  ///< live vehicles not on a target vertex
+  uint32_t live = 0;
+  uint32_t spreading = 0;           ///< live agents in the spreading stage
+  double agreement_spread_m = 0.0;  ///< max distance of a live agent's seed to their mean
+};
+
+/// The run-level coverage algorithm: arrival rounds, occupancy judged from the snapshot.
+class CoverageAlgorithm : public Algorithm {
+ public:
+  /// targets gives the target set of a grid; the covered-volume sample is drawn from the
+  /// evaluator stream of the run's seed.
+  CoverageAlgorithm(const SpreadParams& params, TargetVertices targets, const RunContext& run);
+
+  RoundRule Rounds() const override;
+  std::unique_ptr<Agent> MakeAgent(VehicleId id) override;
+  std::vector<std::string> MetricColumns() const override;
+  void EndRound(const engine::Snapshot& snapshot, std::span<Agent* const> agents,
+                std::vector<double>& row) override;
+  bool Finished() const override;
+  bool Success() const override { return full_; }
+  Summary Summarize() const override;
+  Overlay Draw(const engine::Snapshot& snapshot) const override;
+
+  /// The measures of a snapshot on the reference grid (the lowest-id spreading agent's).
+  SpreadMeasures Measure(const engine::Snapshot& snapshot, std::span<Agent* const> agents);
+
+ protected:
+  /// Whether a measured round counts as the goal (coverage: every target vertex occupied).
+  virtual bool Full(const SpreadMeasures& m) const;
+  const SpreadParams& params() const { return params_; }
+  const SpreadMeasures& last() const { return last_; }
+
+ private:
+  SpreadParams params_;
+  TargetVertices targets_fn_;
+  RunContext run_;
+  std::vector<Vec3> samples_m_;  ///< fixed covered-volume sample points
+  bool full_ = false;
+  bool intruders_pending_ = false;
+  uint64_t rounds_to_full_ = 0;
+  double seconds_to_full_ = -1.0;
+  int64_t consensus_rounds_ = -1;
+  SpreadMeasures last_;
+  std::vector<double> intruder_detect_s_;
+  std::vector<OverlayPoint> overlay_;
+};
+
+/// Parses "exclusive" / "literal".
+bool ParseSpreadRule(std::string_view name, SpreadRule& rule);
+/// Parses "inside" / "covering".
+bool ParseVertexSet(std::string_view name, VertexSet& set);
+
+/// The params every grid-spreading algorithm shares (grid, set, rule, tolerances, ...).
+std::vector<ParamSpec> SpreadParamSpecs();
+/// SpreadParams from a validated set of SpreadParamSpecs() keys.
+SpreadParams SpreadParamsFrom(const ParamSet& set);
+
+/// Name, parameter schema and factory of "coverage".
+AlgorithmInfo CoverageAlgorithmInfo();
+
+}  // namespace swarm3d::controllers

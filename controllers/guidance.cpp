@@ -1,0 +1,140 @@
+#include "controllers/guidance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace swarm3d::controllers {
+
+using engine::Command;
+using engine::Vec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// a hovering vehicle only moves while its heading is within this angle of the wanted direction
+constexpr double kTurnInPlaceRad = kPi / 3.0;
+// the derived loiter circle is this many times the tightest turn at v_min
+constexpr double kLoiterSlack = 1.5;
+// gain of the orbit vector field: the wanted heading bends from radial to tangent within about
+// one loiter radius of the circle
+constexpr double kOrbitGain = 1.0;
+// below this horizontal distance (relative to the goal distance) the bearing is undefined
+constexpr double kVerticalEpsilon = 1e-9;
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+
+// proportional on the error, saturating at rate_max, never stepping past the error in one tick
+double TurnRate(double gain, double error_rad, double rate_max, double dt_s) {
+  const double no_overshoot = std::abs(error_rad) / dt_s;
+  const double limit = std::min(rate_max, no_overshoot);
+  return Clamp(gain * error_rad, -limit, limit);
+}
+
+}  // namespace
+
+Guidance::Guidance(const engine::VehicleProfile& profile, const GuidanceParams& params)
+    : profile_(profile), params_(params) {
+  if (profile_.v_min_m_s > 0.0) {
+    // the tightest level turn at v_min bounds any flyable loiter circle
+    const double turn_rate_max = std::min(profile_.r_max_rad_s, profile_.u_max_rad_s);
+    const double tightest_m = profile_.v_min_m_s / turn_rate_max;
+    loiter_radius_m_ = params_.loiter_radius_m > 0.0
+                           ? std::max(params_.loiter_radius_m, tightest_m)
+                           : kLoiterSlack * tightest_m;
+    arrival_radius_m_ = loiter_radius_m_ + params_.arrival_tolerance_m;
+  } else {
+    loiter_radius_m_ = 0.0;
+    arrival_radius_m_ = params_.arrival_tolerance_m;
+  }
+}
+
+Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, double dt_s,
+                        bool& arrived) const {
+  const engine::VehicleProfile& pf = profile_;
+  const engine::Pose& pose = self.pose;
+  const Vec3 to_goal = goal_m - pose.position_m;
+  const double distance_m = Norm(to_goal);
+  const double horizontal_m = std::hypot(to_goal.x, to_goal.y);
+  const bool bearing_defined = horizontal_m > kVerticalEpsilon * std::max(distance_m, 1.0);
+  const bool can_hover = pf.v_min_m_s <= 0.0;
+  const Vec3 heading = engine::Centreline(pose);
+  arrived = distance_m <= arrival_radius_m_;
+
+  // the speed this tick may reach, whatever is wanted: |dv| ≤ a_max·dt inside [v_min, v_max]
+  auto reachable = [&](double v_m_s) {
+    const double dv = pf.a_max_m_s2 * dt_s;
+    v_m_s = Clamp(v_m_s, self.speed_m_s - dv, self.speed_m_s + dv);
+    return Clamp(v_m_s, pf.v_min_m_s, pf.v_max_m_s);
+  };
+
+  // a hovering vehicle close enough holds its heading and brakes to a stop
+  if (can_hover && distance_m <= 0.5 * params_.arrival_tolerance_m) {
+    return {reachable(0.0), 0.0, 0.0};
+  }
+
+  double yaw_wanted_rad = pose.yaw_rad;
+  double pitch_wanted_rad = 0.0;
+  double yaw_feedforward_rad_s = 0.0;
+  double speed_wanted_m_s = 0.0;
+  if (can_hover) {
+    // straight at the goal; brake so it can stop there: v ≤ sqrt(2·a_max·d) and v ≤ d/dt
+    if (bearing_defined) yaw_wanted_rad = std::atan2(to_goal.y, to_goal.x);
+    pitch_wanted_rad = std::atan2(-to_goal.z, horizontal_m);
+    speed_wanted_m_s = std::min({pf.v_max_m_s, std::sqrt(2.0 * pf.a_max_m_s2 * distance_m),
+                                 distance_m / dt_s});
+  } else {
+    // orbit vector field about the goal: radial far out, tangent on the loiter circle, outward
+    // inside it; the orbit sense keeps the goal on the side it is already on
+    const double radius_m = loiter_radius_m_;
+    const double side = heading.x * to_goal.y - heading.y * to_goal.x;
+    const double sense = side >= 0.0 ? 1.0 : -1.0;
+    if (bearing_defined) {
+      const double bearing_rad = std::atan2(-to_goal.y, -to_goal.x);
+      yaw_wanted_rad =
+          bearing_rad +
+          sense * (kPi / 2.0 + std::atan(kOrbitGain * (horizontal_m - radius_m) / radius_m));
+      // feed forward how fast the bearing from the goal turns, so the orbit is tracked
+      if (horizontal_m >= 0.5 * radius_m) {
+        const Vec3 v = heading * self.speed_m_s;
+        yaw_feedforward_rad_s =
+            (-to_goal.x * v.y + to_goal.y * v.x) / (horizontal_m * horizontal_m);
+      }
+    }
+    // climb or dive over the remaining horizontal run, at least one loiter radius (a helix)
+    pitch_wanted_rad = std::atan2(-to_goal.z, std::max(horizontal_m - radius_m, radius_m));
+    // slow to v_min by the loiter circle: v² ≤ v_min² + 2·a_max·(d − R)
+    speed_wanted_m_s = std::sqrt(pf.v_min_m_s * pf.v_min_m_s +
+                                 2.0 * pf.a_max_m_s2 * std::max(0.0, distance_m - radius_m));
+  }
+  pitch_wanted_rad = Clamp(pitch_wanted_rad, -pf.pitch_limit_rad, pf.pitch_limit_rad);
+
+  // turn rates: proportional on heading error, saturated, within the turn-vector bound
+  // |u| = sqrt(q² + cos²θ·r²) ≤ u_max (thesis eq. 4)
+  const double k = params_.heading_gain;
+  const double pitch_error_rad = pitch_wanted_rad - pose.pitch_rad;
+  const double yaw_error_rad = engine::WrapAngle(yaw_wanted_rad - pose.yaw_rad);
+  double q = TurnRate(k, pitch_error_rad, pf.q_max_rad_s, dt_s);
+  double r = Clamp(yaw_feedforward_rad_s + TurnRate(k, yaw_error_rad, kUnbounded, dt_s),
+                   -pf.r_max_rad_s, pf.r_max_rad_s);
+  const double cos_pitch = std::cos(pose.pitch_rad);
+  const double u = std::sqrt(q * q + cos_pitch * cos_pitch * r * r);
+  if (u > pf.u_max_rad_s) {
+    q *= pf.u_max_rad_s / u;
+    r *= pf.u_max_rad_s / u;
+  }
+
+  // speed: slow down while the heading is off the wanted direction (tighter turns)
+  const double cos_off = Dot(heading, engine::Centreline(yaw_wanted_rad, pitch_wanted_rad));
+  double speed_m_s = 0.0;
+  if (can_hover) {
+    const double cos_limit = std::cos(kTurnInPlaceRad);
+    speed_m_s = speed_wanted_m_s * Clamp((cos_off - cos_limit) / (1.0 - cos_limit), 0.0, 1.0);
+  } else {
+    speed_m_s = pf.v_min_m_s + (speed_wanted_m_s - pf.v_min_m_s) * std::max(0.0, cos_off);
+  }
+  return {reachable(speed_m_s), q, r};
+}
+
+}  // namespace swarm3d::controllers

@@ -1,0 +1,208 @@
+#include "controllers/shape_formation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace swarm3d::controllers {
+namespace {
+
+using engine::Vec3;
+
+/// The point in the lattice's frame: Rᵀ(p − origin) with R = Rz(yaw)·Ry(pitch), as lattice.cpp.
+Vec3 ToFrame(const GridFrame& frame, const Vec3& p) {
+  const double cy = std::cos(frame.yaw_rad), sy = std::sin(frame.yaw_rad);
+  const double cp = std::cos(frame.pitch_rad), sp = std::sin(frame.pitch_rad);
+  const Vec3 d = p - frame.origin_m;
+  return {Dot(d, Vec3{cy * cp, sy * cp, -sp}), Dot(d, Vec3{-sy, cy, 0.0}),
+          Dot(d, Vec3{cy * sp, sy * sp, cp})};
+}
+
+/// Radius of a ball about the centre that holds the whole shape.
+double BoundingRadius(const ShapeSpec& s) {
+  switch (s.kind) {
+    case ShapeKind::kSphere:
+      return s.radius_m;
+    case ShapeKind::kCuboid:
+      return Norm(s.half_extents_m);
+    case ShapeKind::kTorus:
+      return s.major_radius_m + s.minor_radius_m;
+    case ShapeKind::kEllipsoid:
+      return std::max({s.semi_axes_m.x, s.semi_axes_m.y, s.semi_axes_m.z});
+  }
+  return 0.0;
+}
+
+const char* ShapeName(ShapeKind k) {
+  switch (k) {
+    case ShapeKind::kSphere:
+      return "sphere";
+    case ShapeKind::kCuboid:
+      return "cuboid";
+    case ShapeKind::kTorus:
+      return "torus";
+    case ShapeKind::kEllipsoid:
+      return "ellipsoid";
+  }
+  return "";
+}
+
+Vec3 ListToVec(const ParamSet& set, const std::string& key) {
+  const std::vector<double>& v = set.List(key);
+  if (v.size() != 3 || v[0] <= 0.0 || v[1] <= 0.0 || v[2] <= 0.0) {
+    throw ParamError(key, "expected three positive numbers");
+  }
+  return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+
+bool InsideShape(const ShapeSpec& s, const Vec3& p) {
+  switch (s.kind) {
+    case ShapeKind::kSphere:
+      // (1) sphere: x² + y² + z² ≤ r²
+      return SquaredNorm(p) <= s.radius_m * s.radius_m;
+    case ShapeKind::kCuboid:
+      // (2) cuboid: c_x1 ≤ x ≤ c_x2, ... centred on the origin
+      return std::abs(p.x) <= s.half_extents_m.x && std::abs(p.y) <= s.half_extents_m.y &&
+             std::abs(p.z) <= s.half_extents_m.z;
+    case ShapeKind::kTorus: {
+      // (3) the solid torus of x = (c + a cosθ) cosφ, y = (c + a cosθ) sinφ, z = a sinθ
+      const double ring = std::hypot(p.x, p.y) - s.major_radius_m;
+      return ring * ring + p.z * p.z <= s.minor_radius_m * s.minor_radius_m;
+    }
+    case ShapeKind::kEllipsoid: {
+      // (4) the solid ellipsoid x²/a² + y²/b² + z²/c² ≤ 1
+      const Vec3& a = s.semi_axes_m;
+      return (p.x * p.x) / (a.x * a.x) + (p.y * p.y) / (a.y * a.y) + (p.z * p.z) / (a.z * a.z) <=
+             1.0;
+    }
+  }
+  return false;
+}
+
+std::vector<VertexIndex> ShapeVertices(const Lattice& lattice, const ShapeSpec& shape) {
+  const double r = BoundingRadius(shape);
+  const Vec3 o = lattice.frame().origin_m;
+  const engine::Box ball{o - Vec3{r, r, r}, o + Vec3{r, r, r}};
+  std::vector<VertexIndex> out;
+  for (const VertexIndex& v : lattice.VerticesIn(ball, VertexSet::kInside)) {
+    if (InsideShape(shape, ToFrame(lattice.frame(), lattice.Position(v)))) out.push_back(v);
+  }
+  return out;
+}
+
+ShapeAlgorithm::ShapeAlgorithm(const SpreadParams& params, const ShapeSpec& shape,
+                               const RunContext& run)
+    : CoverageAlgorithm(
+          params,
+          [shape](const Lattice& lattice, const engine::Box& region) {
+            // the shape's vertices that the region's walls let a vehicle reach
+            std::vector<VertexIndex> vs = ShapeVertices(lattice, shape);
+            std::erase_if(
+                vs, [&](const VertexIndex& v) { return !region.Contains(lattice.Position(v)); });
+            return vs;
+          },
+          run),
+      shape_(shape) {}
+
+bool ShapeAlgorithm::Full(const SpreadMeasures& m) const {
+  if (m.vertices == 0 || m.spreading != m.live) return false;
+  if (m.live <= m.vertices) return m.off_target == 0 && m.shared == 0;
+  return m.occupied == m.vertices;
+}
+
+Summary ShapeAlgorithm::Summarize() const {
+  Summary s = CoverageAlgorithm::Summarize();
+  s.push_back({"shape", std::string(ShapeName(shape_.kind))});
+  s.push_back({"off_shape_vehicles", static_cast<int64_t>(last().off_target)});
+  return s;
+}
+
+AlgorithmInfo ShapeAlgorithmInfo() {
+  AlgorithmInfo info;
+  info.name = "shape";
+  info.doc = "form a sphere, cuboid, solid torus or ellipsoid on grid vertices (ch. 2.4, St1-St3)";
+  for (ParamSpec& p : SpreadParamSpecs()) {
+    if (p.key != "set") info.params.push_back(std::move(p));
+  }
+  ParamSpec kind;
+  kind.key = "shape";
+  kind.kind = ParamKind::kChoice;
+  kind.default_value = std::string("sphere");
+  kind.doc = "the shape, centred on the agreed grid origin in the agreed frame";
+  kind.choices = {"sphere", "cuboid", "torus", "ellipsoid"};
+  info.params.push_back(kind);
+  const auto positive = [](std::string key, double def, std::string doc) {
+    ParamSpec p;
+    p.key = std::move(key);
+    p.kind = ParamKind::kNumber;
+    p.default_value = def;
+    p.doc = std::move(doc);
+    p.min = 0.0;
+    p.min_exclusive = true;
+    return p;
+  };
+  const auto list = [](std::string key, std::vector<double> def, std::string doc) {
+    ParamSpec p;
+    p.key = std::move(key);
+    p.kind = ParamKind::kNumberList;
+    p.default_value = std::move(def);
+    p.doc = std::move(doc);
+    return p;
+  };
+  const ShapeSpec d;
+  info.params.push_back(positive("radius_m", d.radius_m, "sphere radius, m"));
+  info.params.push_back(list("half_extents_m", {20, 15, 10}, "cuboid half extents [a, b, c], m"));
+  info.params.push_back(positive("major_radius_m", d.major_radius_m, "torus ring radius c, m"));
+  info.params.push_back(positive("minor_radius_m", d.minor_radius_m, "torus tube radius a, m"));
+  info.params.push_back(list("semi_axes_m", {25, 18, 12}, "ellipsoid semi-axes [a, b, c], m"));
+  info.make = [](const ParamSet& set, const RunContext& run) -> std::unique_ptr<Algorithm> {
+    ParamSet full = set;
+    full.Set("set", std::string("inside"));
+    SpreadParams params = SpreadParamsFrom(full);
+    params.agree_orientation = true;
+    ShapeSpec shape;
+    const std::string& name = set.Choice("shape");
+    if (name == "sphere")
+      shape.kind = ShapeKind::kSphere;
+    else if (name == "cuboid")
+      shape.kind = ShapeKind::kCuboid;
+    else if (name == "torus")
+      shape.kind = ShapeKind::kTorus;
+    else if (name == "ellipsoid")
+      shape.kind = ShapeKind::kEllipsoid;
+    else
+      throw ParamError("shape", "unknown shape");
+    shape.radius_m = set.Number("radius_m");
+    shape.half_extents_m = ListToVec(set, "half_extents_m");
+    shape.major_radius_m = set.Number("major_radius_m");
+    shape.minor_radius_m = set.Number("minor_radius_m");
+    shape.semi_axes_m = ListToVec(set, "semi_axes_m");
+    if (shape.kind == ShapeKind::kTorus && shape.minor_radius_m >= shape.major_radius_m) {
+      throw ParamError("minor_radius_m", "must be below major_radius_m (a ring torus)");
+    }
+    // load-time remarks: connectivity, and how many vertices the shape has for the vehicles
+    const engine::WorldConfig& w = run.world;
+    const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.placement.box.Center()});
+    const double ratio = w.comms.range_m / w.sensing.range_m;
+    if (ratio < probe.RequiredCommRatio()) {
+      std::fprintf(stderr,
+                   "warning: shape: R_c/R_s = %.3f is below the %.3f the %s grid needs for a "
+                   "connected network\n",
+                   ratio, probe.RequiredCommRatio(), std::string(GridName(params.grid)).c_str());
+    }
+    const size_t vertices = ShapeVertices(probe, shape).size();
+    if (vertices < w.vehicle_count) {
+      std::fprintf(stderr,
+                   "warning: shape: the %s has about %zu vertices for %u vehicles; the extra "
+                   "vehicles cannot sit on distinct vertices inside it\n",
+                   ShapeName(shape.kind), vertices, w.vehicle_count);
+    }
+    return std::make_unique<ShapeAlgorithm>(params, shape, run);
+  };
+  return info;
+}
+
+}  // namespace swarm3d::controllers

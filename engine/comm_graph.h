@@ -1,0 +1,170 @@
+// Neighbour search on a uniform grid: UniformGrid (counting-sorted cells over a point set) and
+// CommGraph (every pair within a range, as sorted CSR neighbour lists), both O(N) per build and
+// allocation-free once their buffers have grown.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "engine/types.h"
+
+namespace swarm3d::engine {
+
+/// Points bucketed into cubic cells (x fastest), each cell's points in ascending index order.
+class UniformGrid {
+ public:
+  /// Buckets points[i] for every i with include[i] != 0 (an empty include means all) into cells
+  /// of at least cell_m; the cell grows when the points' bounds would need more than ~2N cells.
+  void Build(std::span<const Vec3> points, std::span<const uint8_t> include, double cell_m);
+
+  /// Calls f(index, squared_distance) for every bucketed point within radius_m of p (inclusive).
+  template <typename F>
+  void ForEachWithin(const Vec3& p, double radius_m, F&& f) const;
+
+  /// Writes the index of every bucketed point within radius_m of p (inclusive) into
+  /// buffer[used, ...), growing buffer when needed (its size is a capacity, not a count);
+  /// returns the new count of used entries.
+  size_t AppendWithin(const Vec3& p, double radius_m, std::vector<uint32_t>& buffer,
+                      size_t used) const;
+
+  /// Number of points bucketed by the last Build.
+  size_t size() const { return index_.size(); }
+  /// Indices of the bucketed points in cell order (neighbouring points close together).
+  std::span<const uint32_t> cell_order() const { return index_; }
+  /// Their positions, in the same order.
+  std::span<const Vec3> cell_positions() const { return position_; }
+
+ private:
+  int64_t CellCoord(double v, double origin) const;
+  // calls f(begin, end) for each run of cell order that may hold points within radius_m of p
+  template <typename F>
+  void ForEachRunWithin(const Vec3& p, double radius_m, F&& f) const;
+
+  Vec3 origin_;
+  double inv_cell_ = 1.0;
+  int64_t dims_[3] = {0, 0, 0};
+  std::vector<uint32_t> cell_start_;  // cells + 1 prefix offsets into index_/position_
+  std::vector<uint32_t> index_;       // point indices in cell order
+  std::vector<Vec3> position_;        // their positions, in the same order (cache locality)
+  std::vector<uint32_t> cell_of_;     // scratch: cell of each input point (or ~0 when excluded)
+};
+
+/// The communication graph: i and j are neighbours when both are included and |p_i − p_j| ≤ R.
+class CommGraph {
+ public:
+  /// Builds the graph with a uniform grid of cell R (counting sort into CSR), O(N).
+  void Build(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m);
+  /// The same graph as Build, from candidate lists (pairs within R + skin_m, built with the
+  /// grid) that are reused while no point has moved more than skin_m/2 since they were built:
+  /// a cheap O(N) filter on most calls when the points move little between calls.
+  void Update(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m,
+              double skin_m);
+  /// Builds the same graph by checking every pair, O(N²); for tests and benchmarks.
+  void BuildBruteForce(std::span<const Vec3> positions, std::span<const uint8_t> include,
+                       double range_m);
+
+  /// Neighbours of point i, sorted by index (empty for an excluded point).
+  std::span<const uint32_t> Neighbours(uint32_t i) const {
+    return {adjacency_.data() + offsets_[i], adjacency_.data() + offsets_[i + 1]};
+  }
+  /// Number of points the graph was built over (included or not).
+  uint32_t size() const { return static_cast<uint32_t>(offsets_.empty() ? 0 : offsets_.size() - 1); }
+  /// Number of undirected edges.
+  size_t edge_count() const { return adjacency_.size() / 2; }
+  /// Writes every edge once as (i, j) with i < j, in ascending order, into links (reusing it).
+  void Links(std::vector<std::pair<uint32_t, uint32_t>>& links) const;
+
+ private:
+  // builds sorted CSR lists of every pair within range_m with the grid
+  void BuildLists(std::span<const Vec3> positions, std::span<const uint8_t> include,
+                  double range_m, std::vector<uint32_t>& offsets, std::vector<uint32_t>& adjacency);
+
+  UniformGrid grid_;
+  std::vector<uint32_t> offsets_;    // CSR: Neighbours(i) = adjacency_[offsets_[i], offsets_[i+1])
+  std::vector<uint32_t> adjacency_;
+  std::vector<uint32_t> scratch_;        // neighbour lists in cell order, before the CSR copy
+  std::vector<uint32_t> scratch_start_;  // where point i's list starts in scratch_
+  // Update's candidates: pairs within range + skin at the positions built_at_
+  std::vector<uint32_t> candidate_offsets_;
+  std::vector<uint32_t> candidates_;
+  std::vector<Vec3> built_at_;
+  std::vector<uint8_t> built_include_;
+  double built_range_m_ = -1.0;
+  double built_skin_m_ = 0.0;
+};
+
+template <typename F>
+void UniformGrid::ForEachRunWithin(const Vec3& p, double radius_m, F&& f) const {
+  if (index_.empty()) return;
+  const double r2 = radius_m * radius_m;
+  const double cell = 1.0 / inv_cell_;
+  int64_t lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    const double o = a == 0 ? origin_.x : (a == 1 ? origin_.y : origin_.z);
+    lo[a] = CellCoord(p[a] - radius_m, o);
+    hi[a] = CellCoord(p[a] + radius_m, o);
+    if (hi[a] < 0 || lo[a] >= dims_[a]) return;
+    if (lo[a] < 0) lo[a] = 0;
+    if (hi[a] >= dims_[a]) hi[a] = dims_[a] - 1;
+  }
+  // slice the ball row by row: a row of x cells is contiguous in cell order, and only the x
+  // cells the ball reaches in that row are scanned
+  for (int64_t z = lo[2]; z <= hi[2]; ++z) {
+    const double z0 = origin_.z + static_cast<double>(z) * cell;
+    const double dz = std::max({0.0, z0 - p.z, p.z - (z0 + cell)});
+    for (int64_t y = lo[1]; y <= hi[1]; ++y) {
+      const double y0 = origin_.y + static_cast<double>(y) * cell;
+      const double dy = std::max({0.0, y0 - p.y, p.y - (y0 + cell)});
+      const double rest2 = r2 - dy * dy - dz * dz;
+      if (rest2 < 0.0) continue;
+      const double half_x = std::sqrt(rest2);
+      const int64_t x_lo = std::max(lo[0], CellCoord(p.x - half_x, origin_.x));
+      const int64_t x_hi = std::min(hi[0], CellCoord(p.x + half_x, origin_.x));
+      if (x_lo > x_hi) continue;
+      const int64_t row = (z * dims_[1] + y) * dims_[0];
+      f(cell_start_[static_cast<size_t>(row + x_lo)], cell_start_[static_cast<size_t>(row + x_hi + 1)]);
+    }
+  }
+}
+
+template <typename F>
+void UniformGrid::ForEachWithin(const Vec3& p, double radius_m, F&& f) const {
+  const double r2 = radius_m * radius_m;
+  ForEachRunWithin(p, radius_m, [&](uint32_t begin, uint32_t end) {
+    for (uint32_t k = begin; k < end; ++k) {
+      const double d2 = SquaredNorm(position_[k] - p);
+      if (d2 <= r2) f(index_[k], d2);
+    }
+  });
+}
+
+inline size_t UniformGrid::AppendWithin(const Vec3& p, double radius_m, std::vector<uint32_t>& buffer,
+                                        size_t used) const {
+  const double r2 = radius_m * radius_m;
+  ForEachRunWithin(p, radius_m, [&](uint32_t begin, uint32_t end) {
+    if (buffer.size() < used + (end - begin)) buffer.resize(2 * (used + (end - begin)));
+    // branch-free: write every candidate, keep it only when it is within range
+    uint32_t* dst = buffer.data();
+    for (uint32_t k = begin; k < end; ++k) {
+      dst[used] = index_[k];
+      used += SquaredNorm(position_[k] - p) <= r2 ? 1 : 0;
+    }
+  });
+  return used;
+}
+
+inline int64_t UniformGrid::CellCoord(double v, double origin) const {
+  const double c = (v - origin) * inv_cell_;
+  // clamp far outside values before converting, so the cast is always defined
+  if (c < -1.0) return -1;
+  if (c > 1.0e15) return static_cast<int64_t>(1.0e15);
+  // floor without a libm call: truncate, then step down for negative fractions
+  const auto t = static_cast<int64_t>(c);
+  return t - (c < static_cast<double>(t) ? 1 : 0);
+}
+
+}  // namespace swarm3d::engine

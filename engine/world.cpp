@@ -1,0 +1,444 @@
+#include "engine/world.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/clock.h"
+#include "engine/comm_graph.h"
+#include "engine/region.h"
+#include "engine/rng.h"
+#include "engine/targets.h"
+#include "engine/vehicle.h"
+
+namespace swarm3d::engine {
+
+namespace {
+// collision groups: walls meet vehicles; vehicles meet each other only with physical collisions
+constexpr int kVehicleGroup = 1 << 6;
+constexpr int kWallGroup = 1 << 7;
+constexpr uint64_t kNever = std::numeric_limits<uint64_t>::max();
+// up to this many targets, detection scans them all rather than building a grid
+constexpr size_t kTargetsScannedDirectly = 32;
+
+btVector3 ToBt(const Vec3& v) {
+  return {static_cast<btScalar>(v.x), static_cast<btScalar>(v.y), static_cast<btScalar>(v.z)};
+}
+
+uint64_t Mix(uint64_t h, uint64_t v) {
+  uint64_t s = h ^ (v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2));
+  return SplitMix64(s);
+}
+uint64_t Mix(uint64_t h, double v) { return Mix(h, std::bit_cast<uint64_t>(v)); }
+
+void Validate(const WorldConfig& c) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("world: " + what); };
+  if (!(c.dt_s > 0.0) || !std::isfinite(c.dt_s)) fail("dt_s must be > 0");
+  if (!(c.comms.range_m > 0.0)) fail("comms.range_m must be > 0");
+  if (!(c.comms.loss >= 0.0 && c.comms.loss <= 1.0)) fail("comms.loss must be in [0, 1]");
+  if (!(c.sensing.range_m >= 0.0)) fail("sensing.range_m must be >= 0");
+  if (!(c.profile.radius_m > 0.0 && c.profile.mass_kg > 0.0)) fail("profile radius and mass must be > 0");
+  if (!(c.profile.v_min_m_s >= 0.0 && c.profile.v_min_m_s <= c.profile.v_max_m_s)) {
+    fail("profile needs 0 <= v_min <= v_max");
+  }
+  for (const FailureAt& f : c.comms.failures.at) {
+    if (f.id.value >= c.vehicle_count) fail("failure of unknown vehicle " + std::to_string(f.id.value));
+  }
+}
+}  // namespace
+
+struct World::Impl {
+  Impl(const WorldConfig& config, const controllers::RoundRule& rules);
+  ~Impl();
+
+  // the stages of a tick, in order
+  void ApplyFailures();
+  void Sense();
+  void Communicate();
+  void Decide(std::span<controllers::Agent* const> agents);
+  void Actuate();
+  void StepPhysics();
+  void ReadBack();
+  void DetectTargets(double time_s, uint64_t round);
+  void DetectContacts();
+  void MoveTargets();
+  void Record();
+
+  void Fail(uint32_t i);
+
+  WorldConfig config;
+  Clock clock;
+  Region region;
+
+  // bullet: configuration, dispatcher, broadphase, solver, world, shared shapes, walls
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &collision_config};
+  btSphereShape sphere;
+  std::vector<std::unique_ptr<btBoxShape>> wall_shapes;
+  std::vector<std::unique_ptr<btRigidBody>> wall_bodies;
+
+  std::vector<Vehicle> vehicles;
+  Targets targets;
+  Snapshot snapshot;  // holds the authoritative VehicleState of every vehicle
+  uint32_t live = 0;
+  bool all_done = false;
+
+  // per-vehicle scratch and decision memory, all sized once
+  std::vector<uint8_t> alive;
+  std::vector<uint8_t> at_goal;
+  std::vector<uint8_t> done;
+  std::vector<Command> commands;
+  std::vector<std::shared_ptr<const controllers::MessagePayload>> broadcasts;  // last round start
+  std::vector<uint64_t> fail_tick;
+  std::vector<Vec3> positions;
+  std::vector<controllers::Observation> observations;
+
+  // communication: graph of the round start and the inboxes it delivered (CSR by receiver)
+  CommGraph graph;
+  double comm_skin_m = 0.0;  // Verlet skin of the graph's candidate lists
+  std::vector<controllers::Message> inbox;
+  std::vector<uint32_t> inbox_offsets;
+  Rng comms_rng;
+
+  // sensing: targets within R_s of each vehicle (CSR by vehicle), over a grid of the targets
+  UniformGrid target_grid;
+  std::vector<Vec3> target_positions;
+  std::vector<controllers::TargetSighting> sightings;
+  std::vector<uint32_t> sighting_offsets;
+
+  // contacts: candidate pairs within r_i + r_j + slop, and the pairs in contact (i < j, sorted)
+  double contact_slop_m = 0.0;
+  CommGraph near_pairs;
+  std::vector<std::pair<uint32_t, uint32_t>> contacts_now;
+  std::vector<std::pair<uint32_t, uint32_t>> contacts_before;
+
+  Rng failures_rng;
+  uint32_t random_failures = 0;
+};
+
+World::Impl::Impl(const WorldConfig& config_in, const controllers::RoundRule& rules)
+    : config((Validate(config_in), config_in)),
+      clock(config.dt_s, rules),
+      region(config.region,
+             Region::SafeThickness(config.wall_thickness_m, config.profile.v_max_m_s, config.dt_s)),
+      sphere(static_cast<btScalar>(config.profile.radius_m)),
+      targets(config.targets, config.region, config.seed, config.trial),
+      comms_rng(config.seed, config.trial, StreamKind::kComms, 0),
+      failures_rng(config.seed, config.trial, StreamKind::kFailures, 0) {
+  dynamics.setGravity(btVector3(0, 0, 0));
+
+  // six static box walls just outside the region
+  for (const WallBox& w : region.walls()) {
+    wall_shapes.push_back(std::make_unique<btBoxShape>(ToBt(w.half_extents_m)));
+    btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, wall_shapes.back().get());
+    info.m_startWorldTransform.setOrigin(ToBt(w.center_m));
+    info.m_friction = 0;
+    info.m_restitution = 0;
+    wall_bodies.push_back(std::make_unique<btRigidBody>(info));
+    dynamics.addRigidBody(wall_bodies.back().get(), kWallGroup, kVehicleGroup);
+  }
+
+  // vehicles: one sphere body each, placed from the placement config
+  const uint32_t n = config.vehicle_count;
+  const std::vector<Pose> poses = PlaceVehicles(config);
+  const int vehicle_mask = kWallGroup | (config.physical_collisions ? kVehicleGroup : 0);
+  vehicles.reserve(n);
+  snapshot.vehicles.resize(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    vehicles.emplace_back(config.profile, &sphere, poses[i]);
+    dynamics.addRigidBody(vehicles.back().body(), kVehicleGroup, vehicle_mask);
+    VehicleState& s = snapshot.vehicles[i];
+    s.id = VehicleId{i};
+    s.pose = poses[i];
+    s.pose.position_m = vehicles.back().BodyPosition();
+    s.speed_m_s = 0.0;
+  }
+  live = n;
+  comm_skin_m = std::max(0.1 * config.comms.range_m, 4.0 * config.profile.v_max_m_s * config.dt_s);
+  contact_slop_m = std::max(0.2 * config.profile.radius_m, 2.0 * config.profile.v_max_m_s * config.dt_s);
+
+  alive.assign(n, 1);
+  at_goal.assign(n, 0);
+  done.assign(n, 0);
+  commands.assign(n, Command{});
+  broadcasts.assign(n, nullptr);
+  positions.resize(n);
+  observations.resize(n);
+  inbox_offsets.assign(n + 1, 0);
+  sighting_offsets.assign(n + 1, 0);
+
+  // failures at given times, as the first tick starting at or after the time
+  fail_tick.assign(n, kNever);
+  for (const FailureAt& f : config.comms.failures.at) {
+    const double t = std::ceil(f.time_s / config.dt_s - 1e-9);
+    const uint64_t tick = t <= 0.0 ? 0 : static_cast<uint64_t>(t);
+    fail_tick[f.id.value] = std::min(fail_tick[f.id.value], tick);
+  }
+
+  snapshot.region = config.region;
+  snapshot.sensing_range_m = config.sensing.range_m;
+  snapshot.comm_range_m = config.comms.range_m;
+  // what the sensors see where they start (time 0, round 0)
+  DetectTargets(0.0, 0);
+  snapshot.targets.assign(targets.states().begin(), targets.states().end());
+}
+
+World::Impl::~Impl() {
+  // bodies leave the Bullet world before they are destroyed
+  for (Vehicle& v : vehicles) dynamics.removeRigidBody(v.body());
+  for (auto& w : wall_bodies) dynamics.removeRigidBody(w.get());
+}
+
+void World::Impl::Fail(uint32_t i) {
+  alive[i] = 0;
+  snapshot.vehicles[i].alive = false;
+  snapshot.vehicles[i].speed_m_s = 0.0;
+  broadcasts[i].reset();
+  vehicles[i].Halt();
+  --live;
+}
+
+void World::Impl::ApplyFailures() {
+  const uint64_t now = clock.tick();
+  for (uint32_t i = 0; i < alive.size(); ++i) {
+    if (alive[i] && now >= fail_tick[i]) Fail(i);
+  }
+  // random hazard: each live vehicle fails this tick with probability 1 − exp(−rate·dt)
+  const FailureConfig& f = config.comms.failures;
+  if (f.random_rate_per_s <= 0.0 || random_failures >= f.random_max) return;
+  const double p = 1.0 - std::exp(-f.random_rate_per_s * config.dt_s);
+  for (uint32_t i = 0; i < alive.size() && random_failures < f.random_max; ++i) {
+    if (alive[i] && failures_rng.Bernoulli(p)) {
+      Fail(i);
+      ++random_failures;
+    }
+  }
+}
+
+void World::Impl::Sense() {
+  const bool round_start = clock.round_start();
+  for (uint32_t i = 0; i < observations.size(); ++i) {
+    controllers::Observation& o = observations[i];
+    o.time_s = clock.time_s();
+    o.tick = clock.tick();
+    o.round = clock.round();
+    o.round_start = round_start;
+    o.self = snapshot.vehicles[i];
+    o.inbox = {};
+    o.sightings = {sightings.data() + sighting_offsets[i], sightings.data() + sighting_offsets[i + 1]};
+  }
+}
+
+void World::Impl::Communicate() {
+  // the graph among live vehicles at this round start
+  for (uint32_t i = 0; i < positions.size(); ++i) positions[i] = snapshot.vehicles[i].pose.position_m;
+  graph.Update(positions, alive, config.comms.range_m, comm_skin_m);
+  graph.Links(snapshot.links);
+
+  // each live vehicle hears its live neighbours' last round-start broadcasts, each message lost
+  // independently with probability comms.loss; inbox in sender id order. slots are overwritten
+  // in place, so an unchanged payload costs no reference-count traffic
+  const double loss = config.comms.loss;
+  size_t m = 0;
+  for (uint32_t i = 0; i < alive.size(); ++i) {
+    inbox_offsets[i] = static_cast<uint32_t>(m);
+    if (!alive[i]) continue;
+    for (uint32_t j : graph.Neighbours(i)) {
+      if (!broadcasts[j]) continue;
+      if (loss > 0.0 && comms_rng.Bernoulli(loss)) continue;
+      if (m == inbox.size()) inbox.emplace_back();
+      inbox[m].from = VehicleId{j};
+      inbox[m].payload = broadcasts[j];
+      ++m;
+    }
+  }
+  inbox_offsets[alive.size()] = static_cast<uint32_t>(m);
+  inbox.resize(m);
+  for (uint32_t i = 0; i < alive.size(); ++i) {
+    observations[i].inbox = {inbox.data() + inbox_offsets[i], inbox.data() + inbox_offsets[i + 1]};
+  }
+}
+
+void World::Impl::Decide(std::span<controllers::Agent* const> agents) {
+  const bool round_start = clock.round_start();
+  bool every_done = live > 0;
+  for (uint32_t i = 0; i < alive.size(); ++i) {
+    if (!alive[i]) continue;
+    if (agents[i] == nullptr) throw std::invalid_argument("World::Tick: vehicle without an agent");
+    controllers::Decision d = agents[i]->Step(observations[i]);
+    commands[i] = d.command;
+    at_goal[i] = d.at_goal ? 1 : 0;
+    done[i] = d.done ? 1 : 0;
+    every_done = every_done && d.done;
+    if (round_start) broadcasts[i] = std::move(d.broadcast);
+  }
+  all_done = every_done;
+}
+
+void World::Impl::Actuate() {
+  for (uint32_t i = 0; i < vehicles.size(); ++i) {
+    if (alive[i]) {
+      vehicles[i].Actuate(commands[i], config.dt_s, snapshot.vehicles[i]);
+    } else {
+      vehicles[i].Halt();
+    }
+  }
+}
+
+void World::Impl::StepPhysics() {
+  const auto dt = static_cast<btScalar>(config.dt_s);
+  dynamics.stepSimulation(dt, 1, dt);
+}
+
+void World::Impl::ReadBack() {
+  for (uint32_t i = 0; i < vehicles.size(); ++i) vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
+}
+
+void World::Impl::DetectTargets(double time_s, uint64_t round) {
+  sightings.clear();
+  std::fill(sighting_offsets.begin(), sighting_offsets.end(), 0);
+  if (targets.size() == 0) return;
+
+  std::span<TargetState> states = targets.states();
+  target_positions.resize(states.size());
+  for (size_t k = 0; k < states.size(); ++k) target_positions[k] = states[k].position_m;
+  const double rs = config.sensing.range_m;
+  // a few targets are scanned directly; many go into a grid
+  const bool use_grid = states.size() > kTargetsScannedDirectly;
+  if (use_grid) target_grid.Build(target_positions, {}, rs);
+
+  // each sensing vehicle in id order: its sightings sorted by target id; the first to see a
+  // target finds it
+  const bool at_vertices = config.sensing.detect == DetectMode::kAtVertices;
+  for (uint32_t i = 0; i < alive.size(); ++i) {
+    sighting_offsets[i] = static_cast<uint32_t>(sightings.size());
+    if (!alive[i] || (at_vertices && !at_goal[i])) continue;
+    const size_t begin = sightings.size();
+    const Vec3 p = snapshot.vehicles[i].pose.position_m;
+    if (use_grid) {
+      target_grid.ForEachWithin(p, rs, [&](uint32_t k, double) {
+        sightings.push_back({TargetId{k}, target_positions[k]});
+      });
+      std::sort(sightings.begin() + static_cast<std::ptrdiff_t>(begin), sightings.end(),
+                [](const auto& a, const auto& b) { return a.id < b.id; });
+    } else {
+      for (uint32_t k = 0; k < target_positions.size(); ++k) {
+        if (SquaredNorm(target_positions[k] - p) <= rs * rs) {
+          sightings.push_back({TargetId{k}, target_positions[k]});
+        }
+      }
+    }
+    for (size_t s = begin; s < sightings.size(); ++s) {
+      TargetState& t = states[sightings[s].id.value];
+      if (t.found) continue;
+      t.found = true;
+      t.first_detect_time_s = time_s;
+      t.first_detect_round = round;
+      t.found_by = VehicleId{i};
+    }
+  }
+  sighting_offsets[alive.size()] = static_cast<uint32_t>(sightings.size());
+}
+
+void World::Impl::DetectContacts() {
+  // a pair of bodies (failed ones included) comes into contact when closer than r_i + r_j and
+  // stays in contact until it separates beyond r_i + r_j + slop (so contact jitter is one onset)
+  const double touch_m = 2.0 * config.profile.radius_m;
+  for (uint32_t i = 0; i < positions.size(); ++i) positions[i] = snapshot.vehicles[i].pose.position_m;
+  near_pairs.Update(positions, {}, touch_m + contact_slop_m, touch_m);
+  contacts_now.clear();
+  auto before = contacts_before.begin();
+  for (uint32_t i = 0; i < near_pairs.size(); ++i) {
+    for (uint32_t j : near_pairs.Neighbours(i)) {
+      if (j < i) continue;
+      // pairs come in ascending (i, j) order, as contacts_before is stored: merge the two
+      const std::pair<uint32_t, uint32_t> pair{i, j};
+      while (before != contacts_before.end() && *before < pair) ++before;
+      const bool was_in_contact = before != contacts_before.end() && *before == pair;
+      const bool touching = SquaredNorm(positions[j] - positions[i]) < touch_m * touch_m;
+      if (touching && !was_in_contact) ++snapshot.collisions;
+      if (touching || was_in_contact) contacts_now.push_back(pair);
+    }
+  }
+  std::swap(contacts_now, contacts_before);
+}
+
+void World::Impl::MoveTargets() { targets.Move(config.dt_s); }
+
+void World::Impl::Record() {
+  bool all_at_goal = true;
+  for (uint32_t i = 0; i < alive.size(); ++i) all_at_goal = all_at_goal && (!alive[i] || at_goal[i]);
+  clock.EndTick(all_at_goal);
+  snapshot.tick = clock.tick();
+  snapshot.time_s = clock.time_s();
+  snapshot.round = clock.round();
+  snapshot.targets.assign(targets.states().begin(), targets.states().end());
+}
+
+World::World(const WorldConfig& config, const controllers::RoundRule& rounds)
+    : impl_(std::make_unique<Impl>(config, rounds)) {}
+
+World::~World() = default;
+
+void World::Tick(std::span<controllers::Agent* const> agents) {
+  if (agents.size() != impl_->vehicles.size()) {
+    throw std::invalid_argument("World::Tick: one agent per vehicle is needed");
+  }
+  Impl& w = *impl_;
+  const uint64_t round = w.clock.round();
+  const double end_time_s = static_cast<double>(w.clock.tick() + 1) * w.config.dt_s;
+  w.ApplyFailures();
+  w.Sense();
+  if (w.clock.round_start()) w.Communicate();
+  w.Decide(agents);
+  w.Actuate();
+  w.StepPhysics();
+  w.ReadBack();
+  w.DetectTargets(end_time_s, round);
+  w.DetectContacts();
+  w.MoveTargets();
+  w.Record();
+}
+
+const Snapshot& World::snapshot() const { return impl_->snapshot; }
+double World::time_s() const { return impl_->clock.time_s(); }
+uint64_t World::tick() const { return impl_->clock.tick(); }
+uint64_t World::rounds_completed() const { return impl_->clock.round(); }
+bool World::round_ended() const { return impl_->clock.round_ended(); }
+bool World::all_done() const { return impl_->all_done; }
+uint32_t World::live_count() const { return impl_->live; }
+const WorldConfig& World::config() const { return impl_->config; }
+
+uint64_t World::StateHash() const {
+  const Snapshot& s = impl_->snapshot;
+  uint64_t h = Mix(0x5157'4152'4d33'4400ull, s.tick);
+  h = Mix(h, s.round);
+  for (const VehicleState& v : s.vehicles) {
+    h = Mix(h, v.pose.position_m.x);
+    h = Mix(h, v.pose.position_m.y);
+    h = Mix(h, v.pose.position_m.z);
+    h = Mix(h, v.pose.yaw_rad);
+    h = Mix(h, v.pose.pitch_rad);
+    h = Mix(h, v.speed_m_s);
+    h = Mix(h, static_cast<uint64_t>(v.alive));
+  }
+  for (const TargetState& t : s.targets) {
+    h = Mix(h, t.position_m.x);
+    h = Mix(h, t.position_m.y);
+    h = Mix(h, t.position_m.z);
+    h = Mix(h, static_cast<uint64_t>(t.found));
+  }
+  return h;
+}
+
+}  // namespace swarm3d::engine

@@ -1,0 +1,101 @@
+// Draws one frame of a run from a const snapshot: region box, vehicles (meshes oriented by
+// heading, or impostor spheres when there are thousands), sensing spheres, grid vertices and
+// slots, targets, fading trails and communication links. Reads only; never changes the run.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/algorithm.h"
+#include "engine/snapshot.h"
+#include "render/camera.h"
+#include "render/osmesa_context.h"
+#include "render/overlay.h"
+#include "scenarios/scenario.h"
+
+namespace swarm3d::render {
+
+/// The colours of the scene, on a dark background.
+namespace palette {
+inline constexpr Rgb kBackground{0.055f, 0.067f, 0.094f};
+inline constexpr Rgb kBoxEdge{0.56f, 0.64f, 0.78f};
+inline constexpr Rgb kFloorGrid{0.30f, 0.36f, 0.46f};
+inline constexpr Rgb kVehicle{1.00f, 0.60f, 0.18f};
+inline constexpr Rgb kFailed{0.42f, 0.43f, 0.46f};
+inline constexpr Rgb kSensing{0.35f, 0.70f, 1.00f};
+inline constexpr Rgb kLink{0.62f, 0.78f, 1.00f};
+inline constexpr Rgb kTargetHidden{0.95f, 0.22f, 0.25f};
+inline constexpr Rgb kTargetFound{0.30f, 0.90f, 0.42f};
+inline constexpr Rgb kVacant{0.46f, 0.52f, 0.66f};
+inline constexpr Rgb kOccupied{0.20f, 0.88f, 0.82f};
+inline constexpr Rgb kSlot{0.86f, 0.42f, 1.00f};
+inline constexpr Rgb kGoal{1.00f, 0.93f, 0.45f};
+}  // namespace palette
+
+/// Past positions of vehicles and moving targets, one point per captured frame.
+class TrailHistory {
+ public:
+  /// Appends the snapshot's positions, keeping at most max_points per trail.
+  void Record(const engine::Snapshot& snapshot, int max_points);
+  const std::vector<std::deque<engine::Vec3>>& Vehicles() const { return vehicles_; }
+  const std::vector<std::deque<engine::Vec3>>& Targets() const { return targets_; }
+
+ private:
+  std::vector<std::deque<engine::Vec3>> vehicles_;
+  std::vector<std::deque<engine::Vec3>> targets_;  // empty deques for static targets
+};
+
+/// Renders scenes into an OSMesa context. Spheres have shader-smoothed edges; on request, mesh
+/// scenes are also 4× multisampled (about 3× the cost on llvmpipe, so frame recording skips it).
+class SceneRenderer {
+ public:
+  /// Vehicles above this count are drawn as impostor spheres rather than meshes.
+  static constexpr size_t kMaxMeshVehicles = 500;
+  /// Sensing spheres and trails are drawn only up to this many vehicles (beyond, they fog the
+  /// frame and cost more than the vehicles).
+  static constexpr size_t kMaxDetailVehicles = 1000;
+
+  /// Compiles the shaders and loads the UAV and AUV meshes from the assets folder; throws
+  /// std::runtime_error naming a missing asset or a GL failure.
+  explicit SceneRenderer(OsmesaContext& context, bool multisample = false);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Draws the scene into the context's framebuffer (read it with OsmesaContext::ReadRgb).
+  void Draw(const engine::Snapshot& snapshot, const controllers::Overlay& overlay,
+            const Camera& camera, const scenarios::RenderSpec& spec, const TrailHistory* trails);
+  /// Samples per pixel of mesh scenes (1 when multisampling is unavailable).
+  int Samples() const { return samples_; }
+
+ private:
+  struct Programs;
+  struct Buffers;
+  void DrawLines(const std::vector<float>& vertices, float width_px);
+  void DrawSpheres(const std::vector<float>& instances, int mode);
+  void DrawMeshes(const std::vector<float>& instances, bool water);
+
+  OsmesaContext& context_;
+  const GlApi& gl_;
+  int samples_ = 1;
+  unsigned msaa_fbo_ = 0;
+  unsigned msaa_colour_ = 0;
+  unsigned msaa_depth_ = 0;
+  int uav_vertices_ = 0;
+  int auv_vertices_ = 0;
+  std::unique_ptr<Programs> programs_;
+  std::unique_ptr<Buffers> buffers_;
+};
+
+/// World size of a vehicle marker (half its drawn length) for this snapshot, in metres: a
+/// fraction of the region, kept below the sensing radius and smaller for large swarms.
+double MarkerSize(const engine::Snapshot& snapshot);
+
+/// The legend entries for what this frame shows.
+std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot,
+                                const controllers::Overlay& overlay,
+                                const scenarios::RenderSpec& spec);
+
+}  // namespace swarm3d::render

@@ -1,0 +1,293 @@
+#include "scenarios/batch.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "scenarios/cli.h"
+#include "scenarios/loader.h"
+#include "scenarios/output.h"
+#include "scenarios/runner.h"
+
+namespace swarm3d::scenarios {
+namespace {
+
+// summary keys that identify a trial or measure the machine rather than the run
+bool IsReportedMetric(const std::string& key) {
+  return key != "seed" && key != "trial" && key != "wall_time_s";
+}
+
+std::vector<std::string> SplitCommas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string current;
+  int depth = 0;  // commas inside [..] belong to a list value
+  for (char c : text) {
+    if (c == '[') ++depth;
+    if (c == ']') --depth;
+    if (c == ',' && depth == 0) {
+      parts.push_back(current);
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  parts.push_back(current);
+  return parts;
+}
+
+// the metric keys of a variant, in the order the first successful trial lists them
+std::vector<std::string> MetricKeys(const BatchResult& result) {
+  std::vector<std::string> keys;
+  for (const auto& t : result.trials) {
+    if (!t.ok) continue;
+    for (const auto& [key, value] : t.summary) {
+      double unused;
+      if (IsReportedMetric(key) && NumericValue(value, unused) &&
+          std::find(keys.begin(), keys.end(), key) == keys.end()) {
+        keys.push_back(key);
+      }
+    }
+  }
+  return keys;
+}
+
+RunOptions NoFrames() {
+  RunOptions options;
+  options.allow_frames = false;
+  return options;
+}
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c == '\n' ? ' ' : c;
+  }
+  return quoted + "\"";
+}
+
+}  // namespace
+
+std::vector<Variant> ExpandVariants(const std::vector<std::string>& vary) {
+  std::vector<Variant> variants(1);
+  for (const std::string& spec : vary) {
+    const SetOverride base = ParseSet(spec);
+    const std::vector<std::string> values = SplitCommas(base.value);
+    for (const auto& v : values) {
+      if (v.empty()) throw UsageError("--vary " + spec + ": empty value in the list");
+    }
+    std::vector<Variant> next;
+    for (const Variant& prefix : variants) {
+      for (const std::string& v : values) {
+        Variant combined = prefix;
+        const std::string set = base.key + "=" + v;
+        combined.sets.push_back(set);
+        combined.label += (combined.label.empty() ? "" : " ") + set;
+        next.push_back(std::move(combined));
+      }
+    }
+    variants = std::move(next);
+  }
+  return variants;
+}
+
+bool NumericValue(const controllers::SummaryValue& value, double& out) {
+  if (const auto* b = std::get_if<bool>(&value)) {
+    out = *b ? 1.0 : 0.0;
+    return true;
+  }
+  if (const auto* i = std::get_if<int64_t>(&value)) {
+    out = static_cast<double>(*i);
+    return true;
+  }
+  if (const auto* d = std::get_if<double>(&value)) {
+    out = *d;
+    return true;
+  }
+  return false;
+}
+
+bool IsNeverSentinel(const std::string& key, double value) {
+  const bool time_to = key.rfind("rounds_to_", 0) == 0 || key.rfind("seconds_to_", 0) == 0 ||
+                       key.rfind("time_to_", 0) == 0;
+  return time_to && value < 0.0;
+}
+
+double MetricOf(const TrialRecord& record, const std::string& key) {
+  if (!record.ok) return std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [k, value] : record.summary) {
+    double out;
+    if (k == key && NumericValue(value, out)) {
+      return IsNeverSentinel(k, out) ? std::numeric_limits<double>::quiet_NaN() : out;
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+BatchResult RunBatch(const BatchSpec& spec) {
+  // load every variant up front so a bad scenario fails before any trial runs
+  std::vector<Scenario> scenarios;
+  for (const Variant& v : spec.variants) {
+    std::vector<std::string> sets = spec.sets;
+    sets.insert(sets.end(), v.sets.begin(), v.sets.end());
+    Warnings warnings;
+    scenarios.push_back(LoadScenarioFile(spec.path, sets, &warnings));
+    scenarios.back().render.enabled = false;
+  }
+  BatchResult result;
+  result.name = scenarios.front().name;
+  result.variants = spec.variants;
+  const size_t total = scenarios.size() * spec.trials;
+  result.trials.resize(total);
+
+  // each job writes only its own slot, so the result is the same for any number of workers
+  std::atomic<size_t> next{0};
+  std::atomic<size_t> done{0};
+  auto worker = [&] {
+    for (size_t job = next++; job < total; job = next++) {
+      const size_t v = job / spec.trials;
+      TrialRecord& record = result.trials[job];
+      Scenario scenario = scenarios[v];
+      scenario.world.trial += job % spec.trials;
+      record.variant = v;
+      record.trial = scenario.world.trial;
+      record.seed = scenario.world.seed;
+      try {
+        RunResult run = spec.run ? spec.run(scenario) : RunScenario(scenario, NoFrames());
+        record.summary = std::move(run.summary);
+        record.ok = true;
+      } catch (const std::exception& e) {
+        record.error = e.what();
+      }
+      ++done;
+    }
+  };
+  const unsigned jobs = std::max(1u, std::min<unsigned>(spec.jobs, static_cast<unsigned>(total)));
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  // the calling thread only reports while the pool works
+  while (spec.progress && done.load() < total) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (done.load() < total) spec.progress(done.load(), total, elapsed);
+  }
+  for (auto& t : pool) t.join();
+  if (spec.progress) {
+    spec.progress(total, total,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return result;
+}
+
+std::vector<VariantSummary> SummarizeBatch(const BatchResult& result) {
+  const std::vector<std::string> keys = MetricKeys(result);
+  std::vector<VariantSummary> out(result.variants.size());
+  for (size_t v = 0; v < out.size(); ++v) {
+    out[v].label = result.variants[v].label;
+    std::vector<std::vector<double>> values(keys.size());
+    for (const TrialRecord& t : result.trials) {
+      if (t.variant != v) continue;
+      ++out[v].trials;
+      if (!t.ok) {
+        ++out[v].failures;
+        continue;
+      }
+      if (MetricOf(t, "success") == 1.0) ++out[v].successes;
+      for (size_t k = 0; k < keys.size(); ++k) values[k].push_back(MetricOf(t, keys[k]));
+    }
+    for (size_t k = 0; k < keys.size(); ++k) out[v].metrics.push_back({keys[k], Summarize(values[k])});
+  }
+  return out;
+}
+
+std::string TrialsCsv(const BatchResult& result) {
+  const std::vector<std::string> keys = MetricKeys(result);
+  std::string csv = "variant,trial,seed,ok,error";
+  for (const auto& k : keys) csv += "," + k;
+  csv += "\n";
+  for (const TrialRecord& t : result.trials) {
+    csv += CsvField(result.variants[t.variant].label) + "," + std::to_string(t.trial) + "," +
+           std::to_string(t.seed) + "," + (t.ok ? "1" : "0") + "," + CsvField(t.error);
+    for (const auto& k : keys) {
+      const double x = MetricOf(t, k);
+      csv += "," + (std::isnan(x) ? std::string() : FormatNumber(x));
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+std::string BatchSummaryJson(const BatchResult& result, const std::vector<VariantSummary>& s) {
+  JsonWriter json;
+  json.BeginObject();
+  json.Key("scenario");
+  json.Value(result.name);
+  json.Key("version");
+  json.Value(SWARM3D_VERSION);
+  json.Key("variants");
+  json.BeginArray();
+  for (const VariantSummary& v : s) {
+    json.BeginObject();
+    json.Key("variant");
+    json.Value(v.label);
+    json.Key("trials");
+    json.Value(static_cast<int64_t>(v.trials));
+    json.Key("failures");
+    json.Value(static_cast<int64_t>(v.failures));
+    json.Key("successes");
+    json.Value(static_cast<int64_t>(v.successes));
+    json.Key("metrics");
+    json.BeginObject();
+    for (const MetricStats& m : v.metrics) {
+      json.Key(m.metric);
+      json.BeginObject();
+      json.Key("n");
+      json.Value(static_cast<int64_t>(m.stats.n));
+      const std::pair<const char*, double> fields[] = {
+          {"mean", m.stats.mean},         {"sd", m.stats.sd},
+          {"median", m.stats.median},     {"min", m.stats.min},
+          {"max", m.stats.max},           {"ci95_low", m.stats.ci95_low},
+          {"ci95_high", m.stats.ci95_high}};
+      for (const auto& [name, value] : fields) {
+        json.Key(name);
+        json.Value(value);
+      }
+      json.EndObject();
+    }
+    json.EndObject();
+    json.EndObject();
+  }
+  json.EndArray();
+  json.EndObject();
+  return json.str();
+}
+
+std::string BatchTable(const std::vector<VariantSummary>& summaries) {
+  std::ostringstream out;
+  char line[256];
+  for (const VariantSummary& v : summaries) {
+    out << (v.label.empty() ? std::string("(base)") : v.label) << ": " << v.trials << " trials, "
+        << v.successes << " successes, " << v.failures << " failed\n";
+    std::snprintf(line, sizeof line, "  %-28s %5s %12s %12s %12s %27s\n", "metric", "n", "mean",
+                  "sd", "median", "95% CI");
+    out << line;
+    for (const MetricStats& m : v.metrics) {
+      std::snprintf(line, sizeof line, "  %-28s %5zu %12.4g %12.4g %12.4g   [%11.4g, %11.4g]\n",
+                    m.metric.c_str(), m.stats.n, m.stats.mean, m.stats.sd, m.stats.median,
+                    m.stats.ci95_low, m.stats.ci95_high);
+      out << line;
+    }
+  }
+  return out.str();
+}
+
+}  // namespace swarm3d::scenarios

@@ -1,0 +1,93 @@
+// Many seeded trials of one scenario: variants from --vary, a pool of worker threads whose
+// results never depend on the number of workers, per-trial records and per-variant statistics.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "controllers/algorithm.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+#include "scenarios/stats.h"
+
+namespace swarm3d::scenarios {
+
+/// One combination of --vary values, as --set overrides.
+struct Variant {
+  std::string label;              ///< "comms.range=10 algorithm.grid=cube", "" for the base
+  std::vector<std::string> sets;  ///< key=value overrides
+};
+
+/// The cartesian product of "key=v1,v2,..." specs, in the order given (the first varies slowest).
+/// No spec gives one variant with an empty label. Throws UsageError on a malformed spec.
+std::vector<Variant> ExpandVariants(const std::vector<std::string>& vary);
+
+/// One trial's outcome. A failed trial keeps its error message; it is never dropped.
+struct TrialRecord {
+  size_t variant = 0;
+  uint64_t trial = 0;
+  uint64_t seed = 0;
+  bool ok = false;
+  std::string error;
+  controllers::Summary summary;
+};
+
+struct BatchSpec {
+  std::string path;               ///< scenario file
+  std::vector<std::string> sets;  ///< --set overrides for every variant
+  std::vector<Variant> variants;  ///< at least one
+  uint64_t trials = 10;
+  unsigned jobs = 1;
+  /// Called from the calling thread about twice a second with trials done / total (may be empty).
+  std::function<void(size_t done, size_t total, double elapsed_s)> progress;
+  /// Runs one trial; RunScenario without frames unless replaced (tests inject failures here).
+  std::function<RunResult(const Scenario&)> run;
+};
+
+struct BatchResult {
+  std::string name;  ///< the scenario's name
+  std::vector<Variant> variants;
+  std::vector<TrialRecord> trials;  ///< variant-major, trial-minor, whatever the job count
+};
+
+/// Loads every variant first (a LoadError stops the batch before any trial runs; warnings are
+/// the caller's to print), then runs trials × variants on `jobs` threads. Trial t of a scenario
+/// runs with world.trial = base + t.
+BatchResult RunBatch(const BatchSpec& spec);
+
+struct MetricStats {
+  std::string metric;
+  Stats stats;
+};
+
+struct VariantSummary {
+  std::string label;
+  size_t trials = 0;
+  size_t failures = 0;   ///< trials that threw
+  size_t successes = 0;  ///< trials whose summary says success
+  std::vector<MetricStats> metrics;
+};
+
+/// Statistics of every numeric summary entry (bools as 0/1), per variant. wall_time_s and the
+/// identifying keys (seed, trial) are left out so results are identical run to run.
+std::vector<VariantSummary> SummarizeBatch(const BatchResult& result);
+
+/// trials.csv: variant, trial, seed, ok, error, then every numeric summary entry.
+std::string TrialsCsv(const BatchResult& result);
+/// summary.json of a batch: per variant, per metric n, mean, sd, median, min, max, ci95.
+std::string BatchSummaryJson(const BatchResult& result, const std::vector<VariantSummary>& s);
+/// A fixed-width table of the same, for the terminal.
+std::string BatchTable(const std::vector<VariantSummary>& summaries);
+
+/// The numeric value of a summary entry (bool as 0/1), or false for strings and lists.
+bool NumericValue(const controllers::SummaryValue& value, double& out);
+/// True for the "never happened" value (−1) of a time-to-event key (rounds_to_*, seconds_to_*,
+/// time_to_*), which statistics skip.
+bool IsNeverSentinel(const std::string& key, double value);
+/// The numeric summary entry `key` of a record, or NaN when missing, non-numeric, failed or a
+/// never-happened sentinel.
+double MetricOf(const TrialRecord& record, const std::string& key);
+
+}  // namespace swarm3d::scenarios

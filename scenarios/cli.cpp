@@ -1,0 +1,113 @@
+#include "scenarios/cli.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+namespace swarm3d::scenarios {
+
+ArgReader::ArgReader(int argc, char** argv) : args_(argv, argv + argc) {}
+
+bool ArgReader::Flag(std::string_view name) {
+  if (Done() || args_[next_] != name) return false;
+  ++next_;
+  return true;
+}
+
+bool ArgReader::Value(std::string_view name, std::string& value) {
+  if (Done()) return false;
+  const std::string& arg = args_[next_];
+  // --key=value
+  if (arg.size() > name.size() && arg.compare(0, name.size(), name) == 0 &&
+      arg[name.size()] == '=') {
+    value = arg.substr(name.size() + 1);
+    ++next_;
+    return true;
+  }
+  if (arg != name) return false;
+  // --key value
+  if (next_ + 1 >= args_.size()) throw UsageError(std::string(name) + " needs a value");
+  value = args_[next_ + 1];
+  next_ += 2;
+  return true;
+}
+
+std::string ArgReader::Positional() {
+  const std::string& arg = args_[next_];
+  if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option " + arg);
+  ++next_;
+  return arg;
+}
+
+SetOverride ParseSet(std::string_view text) {
+  const size_t eq = text.find('=');
+  if (eq == std::string_view::npos) {
+    throw UsageError("--set " + std::string(text) + ": expected key.path=value");
+  }
+  SetOverride set{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+  // a key is dot-separated words of letters, digits and underscores
+  bool segment_empty = true;
+  for (char c : set.key) {
+    if (c == '.') {
+      if (segment_empty) break;
+      segment_empty = true;
+    } else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+      segment_empty = false;
+    } else {
+      segment_empty = true;
+      break;
+    }
+  }
+  if (segment_empty) {
+    throw UsageError("--set " + std::string(text) + ": malformed key '" + set.key +
+                     "' (expected words joined by dots, e.g. comms.range)");
+  }
+  return set;
+}
+
+Format ParseFormat(std::string_view text) {
+  if (text == "table") return Format::kTable;
+  if (text == "json") return Format::kJson;
+  throw UsageError("--format: expected table or json (got " + std::string(text) + ")");
+}
+
+uint64_t ParseUint(std::string_view text, std::string_view what) {
+  uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+    throw UsageError(std::string(what) + ": expected a whole number >= 0 (got " +
+                     std::string(text) + ")");
+  }
+  return value;
+}
+
+double ParseNumber(std::string_view text, std::string_view what) {
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() ||
+      !std::isfinite(value)) {
+    throw UsageError(std::string(what) + ": expected a number (got " + std::string(text) + ")");
+  }
+  return value;
+}
+
+void ParseSize(std::string_view text, int& width, int& height) {
+  const size_t x = text.find('x');
+  const auto bad = [&] {
+    return UsageError("--size: expected WxH with each side in [16, 8192] (got " +
+                      std::string(text) + ")");
+  };
+  if (x == std::string_view::npos) throw bad();
+  uint64_t w = 0, h = 0;
+  try {
+    w = ParseUint(text.substr(0, x), "--size");
+    h = ParseUint(text.substr(x + 1), "--size");
+  } catch (const UsageError&) {
+    throw bad();
+  }
+  if (w < 16 || w > 8192 || h < 16 || h > 8192) throw bad();
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+}
+
+}  // namespace swarm3d::scenarios

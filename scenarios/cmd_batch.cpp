@@ -1,0 +1,121 @@
+// `swarm3d batch FILE --trials N [--jobs J] [--set k=v]... [--vary k=v1,v2,...]... [--out DIR]
+// [--format table|json] [--quiet]`: seeded trials in a worker pool, trials.csv + summary.json.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "scenarios/batch.h"
+#include "scenarios/cli.h"
+#include "scenarios/commands.h"
+#include "scenarios/loader.h"
+#include "scenarios/output.h"
+
+namespace swarm3d::scenarios {
+namespace {
+
+constexpr const char* kBatchUsage =
+    "usage: swarm3d batch FILE --trials N [--jobs J] [--set key.path=value]...\n"
+    "                     [--vary key.path=v1,v2,...]... [--out DIR] [--format table|json] [--quiet]\n"
+    "Runs N seeded trials (trial t uses the scenario's seed with trial index t) of every variant,\n"
+    "J at a time (default: the number of cores); results are identical whatever J.\n"
+    "Writes DIR/trials.csv and DIR/summary.json (default DIR out/<name>/batch/).\n";
+
+// a line about twice a second on a terminal (rewritten in place), every 10 s into a log
+void PrintProgress(size_t done, size_t total, double elapsed_s) {
+  static const bool tty = isatty(fileno(stderr)) != 0;
+  static double last_s = -1e9;
+  const double every_s = tty ? 0.5 : 10.0;
+  if (done < total && elapsed_s - last_s < every_s) return;
+  last_s = elapsed_s;
+  const double eta = done > 0 ? elapsed_s * static_cast<double>(total - done) / done : 0.0;
+  std::fprintf(stderr, "%sbatch: %zu/%zu trials  %.1f s elapsed  ETA %.0f s   %s", tty ? "\r" : "",
+               done, total, elapsed_s, eta, tty && done < total ? "" : "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int CmdBatch(int argc, char** argv) {
+  BatchSpec spec;
+  std::vector<std::string> vary;
+  std::string out_dir;
+  Format format = Format::kTable;
+  bool quiet = false;
+  bool have_trials = false;
+  spec.jobs = std::max(1u, std::thread::hardware_concurrency());
+  try {
+    ArgReader args(argc, argv);
+    std::string value;
+    while (!args.Done()) {
+      if (args.Flag("--help") || args.Flag("-h")) {
+        std::cout << kBatchUsage;
+        return 0;
+      } else if (args.Value("--trials", value)) {
+        spec.trials = ParseUint(value, "--trials");
+        if (spec.trials == 0) throw UsageError("--trials: must be at least 1");
+        have_trials = true;
+      } else if (args.Value("--jobs", value)) {
+        const uint64_t jobs = ParseUint(value, "--jobs");
+        if (jobs == 0 || jobs > 256) throw UsageError("--jobs: must be in 1..256 (got " + value + ")");
+        spec.jobs = static_cast<unsigned>(jobs);
+      } else if (args.Value("--set", value)) {
+        ParseSet(value);
+        spec.sets.push_back(value);
+      } else if (args.Value("--vary", value)) {
+        vary.push_back(value);
+      } else if (args.Value("--out", value)) {
+        out_dir = value;
+      } else if (args.Value("--format", value)) {
+        format = ParseFormat(value);
+      } else if (args.Flag("--quiet")) {
+        quiet = true;
+      } else if (spec.path.empty()) {
+        spec.path = args.Positional();
+      } else {
+        throw UsageError("unexpected argument '" + std::string(args.Peek()) + "'");
+      }
+    }
+    if (spec.path.empty()) throw UsageError("batch: no scenario FILE given");
+    if (!have_trials) throw UsageError("batch: --trials N is required");
+    spec.variants = ExpandVariants(vary);
+  } catch (const UsageError& e) {
+    std::cerr << "swarm3d: " << e.what() << "\n" << kBatchUsage;
+    return 2;
+  }
+  if (!quiet) spec.progress = PrintProgress;
+
+  BatchResult result;
+  try {
+    // the output folder must be writable before hours of trials run
+    const Scenario probe = LoadScenarioFile(spec.path, spec.sets);
+    const std::filesystem::path dir =
+        out_dir.empty() ? std::filesystem::path("out") / probe.name / "batch" : std::filesystem::path(out_dir);
+    EnsureWritableDir(dir);
+    result = RunBatch(spec);
+    const std::vector<VariantSummary> summaries = SummarizeBatch(result);
+    WriteFileAtomic(dir / "trials.csv", TrialsCsv(result));
+    const std::string json = BatchSummaryJson(result, summaries);
+    WriteFileAtomic(dir / "summary.json", json);
+    std::cout << (format == Format::kJson ? json : BatchTable(summaries));
+    size_t failures = 0;
+    for (const TrialRecord& t : result.trials) {
+      if (t.ok) continue;
+      ++failures;
+      std::cerr << "swarm3d: trial " << t.trial << " (seed " << t.seed << ", variant '"
+                << result.variants[t.variant].label << "') failed: " << t.error << "\n";
+    }
+    if (!quiet) std::cerr << "swarm3d: wrote " << (dir / "trials.csv").string() << " and summary.json\n";
+    return failures == 0 ? 0 : 1;
+  } catch (const LoadError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "swarm3d: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace swarm3d::scenarios

@@ -1,0 +1,49 @@
+# Formation building with anonymous robots (thesis ch. 6.4): six fixed-wing UAVs that do not know
+# their slot each start on a random one; every N rounds a robot whose slot is taken (another robot
+# within lambda of it) moves to a random vacant adjacent slot of the configuration graph (eq. 41),
+# until each slot holds one robot. Here a line abreast, 30 m apart; g links neighbouring slots.
+# Run it:  swarm3d run scenarios/formation_anonymous_6.yaml --frames
+name: formation_anonymous_6
+seed: 1
+dt: 0.01                   # T_s of the thesis's Table "parameter"
+
+region:                    # large: the formation keeps flying at the agreed speed v_0
+  min: [-1000, -1000, -300]
+  max: [1000, 1000, 300]
+
+vehicles:
+  count: 6
+  profile: fixed_wing      # V_min 2, V_max 8 m/s, U_max 2 rad/s (the thesis's table)
+  placement:
+    kind: uniform
+    box: {min: [-30, -30, -10], max: [30, 30, 10]}
+    min_spacing: 5
+    heading: random
+
+comms:
+  range: 100               # R_c
+
+algorithm:
+  name: formation
+  configuration: edge
+  spacing_m: 30            # > lambda, so a robot on its slot never blocks the next one
+  anonymous: true
+  lambda: 20               # vacancy radius, < R_c / 2
+  permutation_every: 10    # N
+  initial_slot: random     # each robot's own draw; "same" puts every robot on slot 0
+  permutation_rule: escape # eq. 41, plus a move to any neighbour when none is vacant ("thesis" to
+                           # keep the literal rule, which can deadlock)
+  c0: 10                   # eq. 12: c_0 > 2 V_max / u_max = 8
+  boundary_layer: 0.5      # m; 0 = the thesis's pure switching, which limit-cycles in speed
+                           # under the fixed wing's 3 m/s² acceleration limit
+  comm_period: 0.01        # a consensus round every T_s
+  tolerance_m: 1.0         # converged: every pair error below 1 m ...
+  hold_s: 5                # ... and every heading within 0.1 rad, for 5 s
+
+stop:
+  max_rounds: 12000        # rounds are every 0.01 s
+  max_seconds: 120
+
+render:
+  every_seconds: 0.5       # a frame every half simulated second (rounds are every 0.01 s)
+  camera: follow           # the region is large; keep the formation in view

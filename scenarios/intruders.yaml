@@ -1,0 +1,41 @@
+# Intruder detection (thesis ch. 2): 110 quadrotors cover the region on the truncated-octahedral
+# grid (as coverage_truncated_octahedron.yaml, but with the covering vertex set, so no point of
+# the region is left farther than R_s from a vertex) while 4 intruders fly in from outside on
+# straight lines. The summary lists when each intruder was first detected
+# (intruder_first_detect_s, -1 if never); the run ends once coverage is full and all are seen.
+# Run it:  swarm3d run scenarios/intruders.yaml --frames
+name: intruders
+seed: 1
+dt: 0.01
+
+region:
+  size: [56, 56, 56]     # m
+
+vehicles:
+  count: 150
+  profile: quadrotor
+  placement:
+    kind: uniform
+    min_spacing: 2
+
+comms:
+  range: 40              # R_c, m
+
+sensing:
+  range: 10              # R_s, m
+
+targets:
+  intruders:
+    count: 4
+    speed: 0.3           # m/s, straight through the region
+
+algorithm:
+  name: coverage
+  grid: truncated_octahedron
+  set: covering
+  neighbourhood: face
+  rule: exclusive
+
+stop:
+  max_rounds: 4000
+  max_seconds: 20000

@@ -1,0 +1,44 @@
+# Grid-based Lévy flight (thesis ch. 4) for clustered targets: 4 quadrotors, 3 targets scattered
+# (sd 5 m) about one cluster centre. The thesis's shown run found them in 15 steps; its figures
+# vary 3/5/7 vehicles (--set vehicles.count=N) and 4/6/8 targets (--set targets.static.count=N),
+# and --set algorithm.method=levy|grid_normal|neighbouring gives the other three searches.
+# Run it:  swarm3d run scenarios/levy_clustered.yaml --frames
+name: levy_clustered
+seed: 1
+dt: 0.01
+
+region:
+  size: [100, 100, 100]  # m
+
+vehicles:
+  count: 4
+  profile: quadrotor
+  placement:
+    kind: uniform
+    min_spacing: 4
+
+comms:
+  range: 30              # R_c, m
+
+sensing:
+  range: 10              # R_s, m
+
+targets:
+  static:
+    count: 3
+    layout: clustered
+    clusters: 1
+    spread: 5            # m, sd about the cluster centre
+
+algorithm:
+  name: levy_search
+  method: grid_levy
+  grid: truncated_octahedron
+  vertex_set: covering
+  alpha: 2.0
+  l_min_m: 5.0
+  consensus_rounds: 10
+
+stop:
+  max_rounds: 8000
+  max_seconds: 200000

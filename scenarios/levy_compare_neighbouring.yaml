@@ -1,0 +1,44 @@
+# The four random searches of thesis ch. 4 on the same sparse targets (the seed places them):
+# grid_levy, levy (continuous, no grid), grid_normal and neighbouring (the ch. 3 search).
+# The thesis's table, mean steps: Lévy 1300, grid Lévy 87, grid normal 125, neighbouring 300.
+# This file runs method neighbouring; the four levy_compare_*.yaml differ only in algorithm.method.
+# Run it:  swarm3d batch scenarios/levy_compare_neighbouring.yaml --trials 50
+name: levy_compare_neighbouring
+seed: 1
+dt: 0.01
+
+region:
+  size: [100, 100, 100]  # m
+
+vehicles:
+  count: 2
+  profile: quadrotor
+  placement:
+    kind: uniform
+    min_spacing: 4
+
+comms:
+  range: 30              # R_c, m (> 4/sqrt(5) R_s, thesis ch. 4)
+
+sensing:
+  range: 10              # R_s, m
+
+targets:
+  static:
+    count: 3
+    layout: uniform      # sparse
+
+algorithm:
+  name: levy_search
+  method: neighbouring
+  grid: truncated_octahedron
+  vertex_set: covering
+  alpha: 2.0             # p(l) ∝ l^-alpha, 1 < alpha <= 3
+  l_min_m: 5.0           # half of R_s: short draws snap to a neighbour vertex on the grid
+  normal_mean_m: 20.0    # grid_normal step length ~ N(20, 10) m
+  normal_sd_m: 10.0
+  consensus_rounds: 10
+
+stop:
+  max_rounds: 8000
+  max_seconds: 200000

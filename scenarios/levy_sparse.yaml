@@ -1,0 +1,43 @@
+# Grid-based Lévy flight (thesis ch. 4) for sparse targets: 4 quadrotors build a common truncated
+# octahedral grid by consensus, then each round draw a direction uniform on the sphere and a
+# power-law length p(l) ∝ l^-alpha, and fly to the grid vertex nearest the endpoint (eq. law1);
+# detected targets are broadcast, and a vehicle stops when it knows all 3 are found (eq. law2).
+# The thesis's shown run found its sparse targets in 47 steps.
+# Run it:  swarm3d run scenarios/levy_sparse.yaml --frames
+name: levy_sparse
+seed: 1
+dt: 0.01
+
+region:
+  size: [100, 100, 100]  # m
+
+vehicles:
+  count: 4
+  profile: quadrotor
+  placement:
+    kind: uniform
+    min_spacing: 4
+
+comms:
+  range: 30              # R_c, m
+
+sensing:
+  range: 10              # R_s, m
+
+targets:
+  static:
+    count: 3
+    layout: uniform      # sparse
+
+algorithm:
+  name: levy_search
+  method: grid_levy
+  grid: truncated_octahedron
+  vertex_set: covering
+  alpha: 2.0
+  l_min_m: 5.0
+  consensus_rounds: 10
+
+stop:
+  max_rounds: 8000
+  max_seconds: 200000

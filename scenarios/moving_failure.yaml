@@ -1,0 +1,46 @@
+# Moving targets with failures (thesis ch. 5): 4 quadrotors search with grid-based Lévy flight
+# for 2 moving targets; vehicles 1 and 3 fail 30 s and 60 s in. The other two still find both.
+# Run it:  swarm3d run scenarios/moving_failure.yaml --frames
+name: moving_failure
+seed: 1
+dt: 0.01
+
+region:
+  size: [100, 100, 100]  # m
+
+vehicles:
+  count: 4
+  profile: quadrotor
+  placement:
+    kind: uniform
+    min_spacing: 4
+
+comms:
+  range: 30              # R_c, m
+  failures:
+    at:
+      - {id: 1, time: 30}  # s
+      - {id: 3, time: 60}
+
+sensing:
+  range: 10              # R_s, m
+
+targets:
+  moving:
+    count: 2
+    speed: 1
+    step_mean: 10
+    step_sd: 3
+
+algorithm:
+  name: levy_search
+  method: grid_levy
+  grid: truncated_octahedron
+  vertex_set: covering
+  alpha: 2.0
+  l_min_m: 5.0
+  consensus_rounds: 10
+
+stop:
+  max_rounds: 8000
+  max_seconds: 200000

@@ -1,0 +1,44 @@
+# Moving targets (thesis ch. 5): 2 quadrotors search with grid-based Lévy flight for 2 targets
+# that each step pick a direction uniform on the sphere and a normal step length (eq. movingt),
+# turning back when a step would leave the region. The thesis's shown run took 27 steps and grid
+# Lévy beat the continuous Lévy walk (--set algorithm.method=levy).
+# Run it:  swarm3d run scenarios/moving_targets.yaml --frames
+name: moving_targets
+seed: 1
+dt: 0.01
+
+region:
+  size: [100, 100, 100]  # m
+
+vehicles:
+  count: 2
+  profile: quadrotor
+  placement:
+    kind: uniform
+    min_spacing: 4
+
+comms:
+  range: 30              # R_c, m
+
+sensing:
+  range: 10              # R_s, m
+
+targets:
+  moving:
+    count: 2
+    speed: 1             # m/s along a step
+    step_mean: 10        # step length ~ N(10, 3) m
+    step_sd: 3
+
+algorithm:
+  name: levy_search
+  method: grid_levy
+  grid: truncated_octahedron
+  vertex_set: covering
+  alpha: 2.0
+  l_min_m: 5.0
+  consensus_rounds: 10
+
+stop:
+  max_rounds: 8000
+  max_seconds: 200000

@@ -1,0 +1,239 @@
+#include "scenarios/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "controllers/registry.h"
+#include "engine/world.h"
+#ifdef SWARM3D_HAVE_RENDER
+#include "render/frame_recorder.h"
+#include "render/video.h"
+#endif
+
+namespace swarm3d::scenarios {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Ticks in t_s simulated seconds, rounded up (a stop or cadence never fires early).
+uint64_t TicksIn(double t_s, double dt_s) {
+  return static_cast<uint64_t>(std::max(1.0, std::ceil(t_s / dt_s - 1e-9)));
+}
+
+/// Records frames at the render cadence; without a renderer in the build it refuses frames.
+class Frames {
+ public:
+  Frames(const Scenario& scenario, const RunOptions& options)
+      : render_(scenario.render), dt_s_(scenario.world.dt_s) {
+    if (!scenario.render.enabled || !options.allow_frames) return;
+    if (options.frames_dir.empty()) throw std::invalid_argument("RunScenario: frames_dir is empty");
+#ifdef SWARM3D_HAVE_RENDER
+    render_.medium = scenario.world.profile.medium;
+    recorder_ = std::make_unique<render::FrameRecorder>(render_, options.frames_dir, scenario.name);
+    frames_dir_ = options.frames_dir;
+    video_path_ = options.video_path;
+#else
+    throw std::runtime_error(
+        "this swarm3d was built without the renderer (SWARM3D_BUILD_RENDER=OFF); no frames");
+#endif
+  }
+
+  bool active() const {
+#ifdef SWARM3D_HAVE_RENDER
+    return recorder_ != nullptr;
+#else
+    return false;
+#endif
+  }
+
+  /// Whether the tick just taken is due a frame.
+  bool Due(uint64_t tick, bool round_ended, uint64_t rounds) const {
+    if (render_.every_seconds > 0) return tick % TicksIn(render_.every_seconds, dt_s_) == 0;
+    return round_ended && render_.every_rounds > 0 && rounds % render_.every_rounds == 0;
+  }
+
+  void Capture(const engine::Snapshot& snapshot, const controllers::Algorithm& algorithm) {
+#ifdef SWARM3D_HAVE_RENDER
+    if (!recorder_) return;
+    recorder_->Capture(snapshot, algorithm.Draw(snapshot));
+    last_tick_ = snapshot.tick;
+#else
+    (void)snapshot;
+    (void)algorithm;
+#endif
+  }
+  uint64_t last_tick() const { return last_tick_; }
+
+  /// Waits for the writes; encodes the video when asked. Returns frames written.
+  int Finish(std::string& video_message) {
+#ifdef SWARM3D_HAVE_RENDER
+    if (!recorder_) return 0;
+    const int frames = recorder_->Finish();
+    if (render_.video && !video_path_.empty()) {
+      // time-based frames play in real time; round-based ones at a steady 25 fps
+      const double fps = render_.every_seconds > 0
+                             ? std::clamp(1.0 / render_.every_seconds, 1.0, 60.0)
+                             : 25.0;
+      render::EncodeVideo(frames_dir_, video_path_, fps, video_message);
+    }
+    return frames;
+#else
+    (void)video_message;
+    return 0;
+#endif
+  }
+
+ private:
+  RenderSpec render_;
+  double dt_s_;
+  uint64_t last_tick_ = 0;
+#ifdef SWARM3D_HAVE_RENDER
+  std::unique_ptr<render::FrameRecorder> recorder_;
+  std::string frames_dir_;
+  std::string video_path_;
+#endif
+};
+
+}  // namespace
+
+const std::vector<std::string>& CommonColumns() {
+  static const std::vector<std::string> kColumns = {"round", "time_s", "live", "path_length_m",
+                                                    "collisions"};
+  return kColumns;
+}
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const Clock::time_point wall_start = Clock::now();
+  const engine::WorldConfig& config = scenario.world;
+
+  // the algorithm, then the world with its round rule
+  const controllers::AlgorithmInfo* info = controllers::FindAlgorithm(scenario.algorithm.name);
+  if (info == nullptr) throw std::runtime_error("unknown algorithm " + scenario.algorithm.name);
+  controllers::RunContext run;
+  run.world = config;
+  run.targets_total =
+      config.targets.static_count + config.targets.moving_count + config.targets.intruder_count;
+  const std::unique_ptr<controllers::Algorithm> algorithm =
+      info->make(scenario.algorithm.params, run);
+  if (!algorithm) throw std::runtime_error("algorithm " + info->name + " made nothing");
+  engine::World world(config, algorithm->Rounds());
+
+  // one agent per vehicle, bound to its vehicle
+  std::vector<std::unique_ptr<controllers::Agent>> owned;
+  std::vector<controllers::Agent*> agents;
+  for (uint32_t i = 0; i < config.vehicle_count; ++i) {
+    owned.push_back(algorithm->MakeAgent(engine::VehicleId{i}));
+    controllers::AgentContext context;
+    context.id = engine::VehicleId{i};
+    context.vehicle_count = config.vehicle_count;
+    context.profile = config.profile;
+    context.region = config.region;
+    context.sensing_range_m = config.sensing.range_m;
+    context.comm_range_m = config.comms.range_m;
+    context.dt_s = config.dt_s;
+    context.seed = config.seed;
+    context.trial = config.trial;
+    owned.back()->Reset(context);
+    agents.push_back(owned.back().get());
+  }
+
+  RunResult result;
+  result.columns = CommonColumns();
+  const std::vector<std::string> algorithm_columns = algorithm->MetricColumns();
+  result.columns.insert(result.columns.end(), algorithm_columns.begin(), algorithm_columns.end());
+
+  Frames frames(scenario, options);
+  frames.Capture(world.snapshot(), *algorithm);
+
+  // tick until the algorithm finishes, every agent is done, or a limit is hit
+  const uint64_t max_ticks = TicksIn(scenario.stop.max_seconds, config.dt_s);
+  std::vector<double> algorithm_row;
+  Clock::time_point last_progress = wall_start;
+  while (true) {
+    world.Tick(agents);
+    const engine::Snapshot& snapshot = world.snapshot();
+    algorithm->EndTick(snapshot, agents);
+
+    if (world.round_ended()) {
+      algorithm_row.clear();
+      algorithm->EndRound(snapshot, agents, algorithm_row);
+      if (algorithm_row.size() != algorithm_columns.size()) {
+        throw std::logic_error("algorithm " + info->name + " filled " +
+                               std::to_string(algorithm_row.size()) + " metric values for " +
+                               std::to_string(algorithm_columns.size()) + " columns");
+      }
+      if (algorithm->RowDue()) {
+        double path_length_m = 0.0;
+        for (const auto& v : snapshot.vehicles) path_length_m += v.path_length_m;
+        std::vector<double> row = {static_cast<double>(world.rounds_completed()), snapshot.time_s,
+                                   static_cast<double>(world.live_count()), path_length_m,
+                                   static_cast<double>(snapshot.collisions)};
+        row.insert(row.end(), algorithm_row.begin(), algorithm_row.end());
+        result.rows.push_back(std::move(row));
+      }
+    }
+    if (frames.active() &&
+        frames.Due(world.tick(), world.round_ended(), world.rounds_completed())) {
+      frames.Capture(snapshot, *algorithm);
+    }
+
+    if (algorithm->Finished()) {
+      result.stop_reason = "finished";
+    } else if (world.all_done()) {
+      result.stop_reason = "all_done";
+    } else if (world.live_count() == 0) {
+      result.stop_reason = "no_live_vehicles";
+    } else if (world.rounds_completed() >= scenario.stop.max_rounds) {
+      result.stop_reason = "max_rounds";
+    } else if (world.tick() >= max_ticks) {
+      result.stop_reason = "max_seconds";
+    }
+    if (!result.stop_reason.empty()) break;
+
+    if (options.progress && SecondsSince(last_progress) >= options.progress_interval_s) {
+      last_progress = Clock::now();
+      options.progress({world.rounds_completed(), world.time_s(), SecondsSince(wall_start)});
+    }
+  }
+
+  // the final state always makes the last frame
+  if (frames.active() && frames.last_tick() != world.tick()) {
+    frames.Capture(world.snapshot(), *algorithm);
+  }
+  result.frames_written = frames.Finish(result.video_message);
+
+  const engine::Snapshot& end = world.snapshot();
+  double path_length_m = 0.0;
+  for (const auto& v : end.vehicles) path_length_m += v.path_length_m;
+  result.success = algorithm->Success();
+  result.rounds = world.rounds_completed();
+  result.sim_time_s = world.time_s();
+  result.wall_time_s = SecondsSince(wall_start);
+  result.state_hash = world.StateHash();
+
+  // summary.json: the common keys of DESIGN.md, then the algorithm's
+  result.summary = {
+      {"scenario", scenario.name},
+      {"seed", static_cast<int64_t>(config.seed)},
+      {"trial", static_cast<int64_t>(config.trial)},
+      {"version", std::string(SWARM3D_VERSION)},
+      {"success", result.success},
+      {"rounds", static_cast<int64_t>(result.rounds)},
+      {"sim_time_s", result.sim_time_s},
+      {"wall_time_s", result.wall_time_s},
+      {"path_length_m", path_length_m},
+      {"collisions", static_cast<int64_t>(end.collisions)},
+      {"stop_reason", result.stop_reason},
+  };
+  for (auto& entry : algorithm->Summarize()) result.summary.push_back(std::move(entry));
+  return result;
+}
+
+}  // namespace swarm3d::scenarios

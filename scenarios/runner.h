@@ -1,0 +1,54 @@
+// Runs one scenario: builds the World and one Agent per vehicle, ticks to the stop rule, and
+// collects the per-round metrics, the summary and the final state hash. Re-entrant (no globals),
+// so trials can run in threads; writes nothing unless frames are asked for.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "controllers/algorithm.h"
+#include "scenarios/scenario.h"
+
+namespace swarm3d::scenarios {
+
+/// Where a run is, for progress lines.
+struct RunProgress {
+  uint64_t rounds = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+};
+
+struct RunOptions {
+  /// Render frames when the scenario's render.enabled is set; false: the run writes nothing.
+  bool allow_frames = true;
+  std::string frames_dir;  ///< folder for frame_NNNNNN.png (required when frames are rendered)
+  std::string video_path;  ///< where render.video writes the MP4 ("" = no video)
+  /// Called about every progress_interval_s of wall time (may be empty).
+  std::function<void(const RunProgress&)> progress;
+  double progress_interval_s = 0.5;
+};
+
+/// Everything a run produced, in memory.
+struct RunResult {
+  std::vector<std::string> columns;        ///< metrics.csv header: common columns, then the algorithm's
+  std::vector<std::vector<double>> rows;   ///< one per recorded round
+  controllers::Summary summary;            ///< summary.json entries: common keys, then the algorithm's
+  bool success = false;
+  uint64_t rounds = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::string stop_reason;  ///< finished | all_done | no_live_vehicles | max_rounds | max_seconds
+  uint64_t state_hash = 0;  ///< World::StateHash() at the end
+  int frames_written = 0;
+  std::string video_message;  ///< what became of the video, when one was asked for
+};
+
+/// The metrics.csv columns every run has, before the algorithm's own.
+const std::vector<std::string>& CommonColumns();
+
+/// Runs the scenario to its stop rule. Throws std::runtime_error (or ParamError) on failure.
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
+
+}  // namespace swarm3d::scenarios

@@ -1,0 +1,37 @@
+# Forming a cuboid on truncated-octahedral vertices (thesis ch. 2.4): 80 quadrotors agree on the
+# grid origin and on its yaw and pitch (eqs. cons1, cons2, "common") (St1), move to the closest
+# vertex inside the shape, defined in the agreed frame about the agreed origin (St2), then
+# spread inside it (eq. "random coverage", exclusive entry) until every vehicle holds a vertex
+# of its own inside the shape (St3). The shape has more vertices than vehicles.
+# Run it:  swarm3d run scenarios/shape_cuboid.yaml --frames
+name: shape_cuboid
+seed: 1
+dt: 0.01
+
+region:
+  size: [70, 70, 60]      # m
+
+vehicles:
+  count: 80
+  profile: quadrotor
+  placement:
+    kind: uniform
+    min_spacing: 1
+
+comms:
+  range: 40              # R_c, m: keeps the 80 vehicles one connected graph while they agree
+
+sensing:
+  range: 5               # R_s, m: each cell's circumradius
+
+algorithm:
+  name: shape
+  grid: truncated_octahedron
+  neighbourhood: face
+  rule: exclusive
+  shape: cuboid
+  half_extents_m: [22, 16, 12]   # |x| ≤ 22, |y| ≤ 16, |z| ≤ 12: about 94 vertices
+
+stop:
+  max_rounds: 3000
+  max_seconds: 20000

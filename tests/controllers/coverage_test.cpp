@@ -1,0 +1,361 @@
+// Coverage agents with hand-built observations and an ideal round harness (vehicles jump to
+// their goals, messages reach everyone within R_c one round later), then the evaluator.
+#include "controllers/coverage.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "engine/rng.h"
+#include "scenarios/loader.h"
+#include "scenarios/runner.h"
+
+namespace swarm3d::controllers {
+namespace {
+
+using engine::Box;
+using engine::Vec3;
+
+AgentContext Context(uint32_t id, uint32_t count, const Box& region, double rs, double rc,
+                     uint64_t seed) {
+  AgentContext c;
+  c.id = VehicleId{id};
+  c.vehicle_count = count;
+  c.region = region;
+  c.sensing_range_m = rs;
+  c.comm_range_m = rc;
+  c.seed = seed;
+  return c;
+}
+
+TargetVertices RegionTargets(VertexSet set) {
+  return
+      [set](const Lattice& lattice, const Box& region) { return lattice.VerticesIn(region, set); };
+}
+
+/// Rounds of ideal motion: each agent is at its last goal when the next round starts.
+struct Harness {
+  /// Vehicles placed uniformly in the region, in pairs mirrored through its centre (and one on
+  /// the centre when n is odd): the point symmetry makes the consensus end on the centre.
+  Harness(const SpreadParams& params, TargetVertices targets, uint32_t n, const Box& region,
+          double rs, double rc, uint64_t seed)
+      : rc_m(rc) {
+    engine::Rng rng(seed, 0, engine::StreamKind::kPlacement, 0);
+    const Vec3 c = region.Center();
+    for (uint32_t i = 0; i < n; ++i) {
+      agents.push_back(std::make_unique<SpreadAgent>(params, targets));
+      agents.back()->Reset(Context(i, n, region, rs, rc, seed));
+      if (i % 2 == 1) {
+        positions.push_back(c * 2.0 - positions.back());
+      } else {
+        positions.push_back(i + 1 == n ? c : rng.InBox(region));
+      }
+    }
+    outbox.resize(n);
+  }
+
+  /// One round; returns the agents that moved to a new position.
+  std::vector<uint32_t> Round() {
+    const size_t n = agents.size();
+    std::vector<std::shared_ptr<const MessagePayload>> sent(n);
+    std::vector<uint32_t> moved;
+    for (size_t i = 0; i < n; ++i) {
+      std::vector<Message> inbox;
+      for (size_t j = 0; j < n; ++j) {
+        if (j == i || !outbox[j] || Distance(positions[i], positions[j]) > rc_m) continue;
+        inbox.push_back({VehicleId{static_cast<uint32_t>(j)}, outbox[j]});
+      }
+      Observation o;
+      o.round = round;
+      o.round_start = true;
+      o.self.id = VehicleId{static_cast<uint32_t>(i)};
+      o.self.pose.position_m = positions[i];
+      o.inbox = inbox;
+      sent[i] = agents[i]->Step(o).broadcast;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 goal = agents[i]->CurrentLattice().Position(agents[i]->vertex());
+      if (Distance(goal, positions[i]) > 1e-9) moved.push_back(static_cast<uint32_t>(i));
+      positions[i] = goal;
+    }
+    outbox = std::move(sent);
+    ++round;
+    return moved;
+  }
+
+  bool AllSpreading() const {
+    return std::all_of(agents.begin(), agents.end(),
+                       [](const auto& a) { return a->stage() == SpreadStage::kSpread; });
+  }
+
+  double rc_m;
+  uint64_t round = 0;
+  std::vector<std::unique_ptr<SpreadAgent>> agents;
+  std::vector<Vec3> positions;
+  std::vector<std::shared_ptr<const MessagePayload>> outbox;
+};
+
+TEST(CoverageTest, ConsensusRoundAveragesSeedsAndMovesToTheNearestVertex) {
+  const Box region{{0, 0, 0}, {100, 100, 100}};
+  SpreadAgent agent(SpreadParams{}, RegionTargets(VertexSet::kInside));
+  agent.Reset(Context(0, 3, region, 10.0, 40.0, 1));
+  std::vector<Message> inbox;
+  for (const Vec3& s : {Vec3{30, 30, 30}, Vec3{60, 30, 30}}) {
+    auto m = std::make_shared<SpreadMessage>();
+    m->seed_m = s;
+    inbox.push_back({VehicleId{1}, m});
+  }
+  Observation o;
+  o.round_start = true;
+  o.self.pose.position_m = {30, 60, 30};
+  o.inbox = inbox;
+  const Decision d = agent.Step(o);
+  // eq. cons1: (own + Σ neighbours) / (1 + |N|)
+  EXPECT_NEAR(agent.seed_m().x, 40.0, 1e-12);
+  EXPECT_NEAR(agent.seed_m().y, 40.0, 1e-12);
+  EXPECT_NEAR(agent.seed_m().z, 30.0, 1e-12);
+  // eq. cons2: the goal is the nearest vertex of the grid of the new seed
+  const Lattice lattice(GridKind::kTruncatedOctahedron, 10.0, GridFrame{{40, 40, 30}});
+  EXPECT_EQ(agent.vertex(), lattice.Nearest({30, 60, 30}));
+  const auto* msg = dynamic_cast<const SpreadMessage*>(d.broadcast.get());
+  ASSERT_NE(msg, nullptr);
+  EXPECT_EQ(msg->stage, SpreadStage::kConsensus);
+  EXPECT_EQ(msg->vertex, VertexKey(agent.vertex()));
+  EXPECT_FALSE(d.at_goal);  // it still has to fly there
+}
+
+TEST(CoverageTest, ConsensusReachesAgreementOnAConnectedGraph) {
+  const Box region{{0, 0, 0}, {60, 60, 60}};
+  SpreadParams params;
+  Harness h(params, RegionTargets(VertexSet::kInside), 30, region, 10.0, 40.0, 3);
+  for (int r = 0; r < 200 && !h.AllSpreading(); ++r) h.Round();
+  ASSERT_TRUE(h.AllSpreading()) << "rounds " << h.round;
+  // every agent on a vertex of one common grid, up to the agreement tolerance
+  const Lattice common = h.agents[0]->CurrentLattice();
+  for (size_t i = 0; i < h.agents.size(); ++i) {
+    EXPECT_LE(Distance(h.agents[i]->seed_m(), h.agents[0]->seed_m()),
+              3 * params.agreement_tolerance_m);
+    const Vec3 p = h.positions[i];
+    EXPECT_LE(Distance(common.Position(common.Nearest(p)), p), 3 * params.agreement_tolerance_m);
+  }
+}
+
+struct SpreadOutcome {
+  bool full = false;
+  uint64_t rounds = 0;
+  int max_newcomers = 0;  ///< most vehicles entering one vertex in one spreading round
+  bool occupancy_dropped = false;
+  size_t vertices = 0;
+  size_t occupied = 0;
+  size_t on_target = 0;
+  size_t shared_vertices = 0;
+};
+
+const Box kSpreadRegion{{0, 0, 0}, {50, 50, 40}};
+
+/// Vertices of the spreading region on the grid the symmetric consensus agrees on.
+uint32_t SpreadVertices() {
+  const Lattice lattice(GridKind::kTruncatedOctahedron, 10.0, GridFrame{kSpreadRegion.Center()});
+  return static_cast<uint32_t>(lattice.VerticesIn(kSpreadRegion, VertexSet::kInside).size());
+}
+
+SpreadOutcome Spread(SpreadRule rule, uint32_t n, uint64_t seed, int max_rounds,
+                     double rc_m = 40.0) {
+  const Box region = kSpreadRegion;
+  SpreadParams params;
+  params.rule = rule;
+  Harness h(params, RegionTargets(VertexSet::kInside), n, region, 10.0, rc_m, seed);
+  SpreadOutcome out;
+  size_t last_occupied = 0;
+  bool spreading = false;  // every agent spread already at the start of this round
+  for (int r = 0; r < max_rounds; ++r) {
+    const std::vector<uint32_t> moved = h.Round();
+    if (!spreading) {
+      spreading = h.AllSpreading();
+      continue;
+    }
+    const Lattice lattice = h.agents[0]->CurrentLattice();
+    const auto targets = lattice.VerticesIn(region, VertexSet::kInside);
+    const std::set<VertexIndex> target_set(targets.begin(), targets.end());
+    std::map<VertexIndex, int> holders, newcomers;
+    for (const Vec3& p : h.positions) ++holders[lattice.Nearest(p)];
+    for (uint32_t i : moved) ++newcomers[lattice.Nearest(h.positions[i])];
+    for (const auto& [v, c] : newcomers) {
+      if (target_set.count(v)) out.max_newcomers = std::max(out.max_newcomers, c);
+    }
+    out.vertices = targets.size();
+    out.occupied = out.on_target = out.shared_vertices = 0;
+    for (const auto& [v, c] : holders) {
+      if (!target_set.count(v)) continue;
+      ++out.occupied;
+      out.on_target += static_cast<size_t>(c);
+      out.shared_vertices += c > 1;
+    }
+    out.occupancy_dropped = out.occupancy_dropped || out.occupied < last_occupied;
+    last_occupied = out.occupied;
+    if (out.occupied == out.vertices) {
+      out.full = true;
+      out.rounds = h.round;
+      break;
+    }
+  }
+  return out;
+}
+
+TEST(CoverageTest, ExclusiveSpreadingFillsEveryVertexOneNewcomerAtATime) {
+  // as many vehicles as vertices: every trial ends full with no vertex shared, a vertex never
+  // takes two newcomers in a round, occupancy never drops
+  const uint32_t n = SpreadVertices();
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    const SpreadOutcome o = Spread(SpreadRule::kExclusive, n, seed, 600);
+    EXPECT_TRUE(o.full) << "seed " << seed << " occupied " << o.occupied << "/" << o.vertices;
+    EXPECT_LE(o.max_newcomers, 1) << "seed " << seed;
+    EXPECT_FALSE(o.occupancy_dropped) << "seed " << seed;
+    EXPECT_EQ(o.vertices, n) << "seed " << seed;
+    EXPECT_EQ(o.shared_vertices, 0u) << "seed " << seed;
+    EXPECT_EQ(o.on_target, n) << "seed " << seed;
+  }
+}
+
+TEST(CoverageTest, ExclusiveEntryHoldsWhenClaimantsNeedARelay) {
+  // R_c = 32 m < twice the 17.9 m neighbour distance: rival claimants may not hear each other,
+  // so entries wait for relays; still never two newcomers in a round, and the region fills
+  const uint32_t n = SpreadVertices();
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    const SpreadOutcome o = Spread(SpreadRule::kExclusive, n, seed, 800, 32.0);
+    EXPECT_LE(o.max_newcomers, 1) << "seed " << seed;
+    EXPECT_FALSE(o.occupancy_dropped) << "seed " << seed;
+    EXPECT_TRUE(o.full) << "seed " << seed << " occupied " << o.occupied << "/" << o.vertices;
+  }
+}
+
+TEST(CoverageTest, LiteralRuleLetsSeveralEnterOneVertex) {
+  int max_newcomers = 0;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    max_newcomers = std::max(
+        max_newcomers, Spread(SpreadRule::kLiteral, SpreadVertices(), seed, 60).max_newcomers);
+  }
+  EXPECT_GE(max_newcomers, 2);
+}
+
+TEST(CoverageTest, TooFewVehiclesNeverFill) {
+  const SpreadOutcome o = Spread(SpreadRule::kExclusive, 20, 5, 300);
+  EXPECT_FALSE(o.full);
+  EXPECT_GT(o.vertices, 20u);
+  EXPECT_LE(o.occupied, 20u);
+  EXPECT_GE(o.occupied, 15u);  // nearly every vehicle ends up holding a vertex of its own
+}
+
+TEST(CoverageTest, EvaluatorCountsOccupancyFromTheSnapshot) {
+  RunContext run;
+  run.world.region = Box{{0, 0, 0}, {50, 50, 40}};
+  run.world.sensing.range_m = 10.0;
+  run.world.comms.range_m = 40.0;
+  CoverageAlgorithm algorithm(SpreadParams{}, RegionTargets(VertexSet::kInside), run);
+  EXPECT_EQ(algorithm.Rounds().kind, RoundRule::Kind::kArrival);
+  // two agents whose seeds have agreed; vehicles put on the vertices by hand
+  std::vector<std::unique_ptr<Agent>> owned;
+  std::vector<Agent*> agents;
+  SpreadParams quick;
+  quick.agreement_rounds = 1;
+  for (uint32_t i = 0; i < 2; ++i) {
+    owned.push_back(std::make_unique<SpreadAgent>(quick, RegionTargets(VertexSet::kInside)));
+    owned.back()->Reset(Context(i, 2, run.world.region, 10.0, 40.0, 1));
+    Observation o;
+    o.round_start = true;
+    o.self.pose.position_m = {25, 25, 20};
+    owned.back()->Step(o);
+    agents.push_back(owned.back().get());
+  }
+  const Lattice lattice(GridKind::kTruncatedOctahedron, 10.0, GridFrame{{25, 25, 20}});
+  const auto targets = lattice.VerticesIn(run.world.region, VertexSet::kInside);
+  engine::Snapshot snap;
+  snap.region = run.world.region;
+  snap.sensing_range_m = 10.0;
+  snap.vehicles.resize(2);
+  snap.vehicles[0].pose.position_m = lattice.Position(targets[0]) + Vec3{0.5, 0, 0};
+  snap.vehicles[1].pose.position_m = lattice.Position(targets[0]);
+  const SpreadMeasures m = algorithm.Measure(snap, agents);
+  EXPECT_EQ(m.vertices, targets.size());
+  EXPECT_EQ(m.occupied, 1u);
+  EXPECT_EQ(m.shared, 2u);
+  EXPECT_EQ(m.spreading, 2u);
+  std::vector<double> row;
+  algorithm.EndRound(snap, agents, row);
+  EXPECT_EQ(row.size(), algorithm.MetricColumns().size());
+  EXPECT_FALSE(algorithm.Success());
+  const Overlay overlay = algorithm.Draw(snap);
+  EXPECT_EQ(overlay.points.size(), targets.size());
+  char expect[64];
+  std::snprintf(expect, sizeof expect, "occupancy %.1f %%", 100.0 / targets.size());
+  EXPECT_EQ(overlay.headline, expect);
+  const Summary s = algorithm.Summarize();
+  ASSERT_GE(s.size(), 4u);
+  EXPECT_EQ(s[0].first, "vertices");
+  EXPECT_EQ(s[1].first, "occupancy");
+  EXPECT_EQ(s[3].first, "seconds_to_full");
+  EXPECT_EQ(std::get<double>(s[3].second), -1.0);  // while never full
+}
+
+TEST(CoverageTest, FactoryWarnsAboutRangeAndVehicleCount) {
+  const AlgorithmInfo info = CoverageAlgorithmInfo();
+  EXPECT_EQ(info.name, "coverage");
+  RunContext run;
+  run.world.region = Box{{0, 0, 0}, {100, 100, 100}};
+  run.world.sensing.range_m = 10.0;
+  run.world.comms.range_m = 15.0;
+  run.world.vehicle_count = 10;
+  testing::internal::CaptureStderr();
+  const auto algorithm = info.make(DefaultParams(info.params), run);
+  const std::string err = testing::internal::GetCapturedStderr();
+  ASSERT_NE(algorithm, nullptr);
+  EXPECT_NE(err.find("below the 1.789"), std::string::npos) << err;
+  EXPECT_NE(err.find("needs at least"), std::string::npos) << err;
+  // enough range and vehicles: silent
+  run.world.comms.range_m = 40.0;
+  run.world.vehicle_count = 1000;
+  testing::internal::CaptureStderr();
+  info.make(DefaultParams(info.params), run);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+TEST(CoverageTest, EndToEndEveryVertexHeldByOneVehicle) {
+  // through the World: vehicles placed in pairs mirrored through the centre and all in range of
+  // each other, so the consensus lands on the centre and the vehicles match the vertices exactly
+  const Box region{{0, 0, 0}, {40, 40, 40}};
+  const Lattice probe(GridKind::kTruncatedOctahedron, 10.0, GridFrame{region.Center()});
+  const size_t n = probe.VerticesIn(region, VertexSet::kInside).size();
+  engine::Rng rng(21, 0, engine::StreamKind::kPlacement, 0);
+  std::string positions;
+  Vec3 last;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 p = i % 2 == 1
+                       ? region.Center() * 2.0 - last
+                       : (i + 1 == n ? region.Center() : rng.InBox(Box{{4, 4, 4}, {36, 36, 36}}));
+    last = p;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s[%.6f, %.6f, %.6f]", i ? ", " : "", p.x, p.y, p.z);
+    positions += buf;
+  }
+  const std::string yaml =
+      "name: coverage_e2e\nseed: 3\nregion: {size: [40, 40, 40]}\n"
+      "vehicles: {profile: quadrotor, placement: {kind: list, positions: [" +
+      positions +
+      "]}}\ncomms: {range: 80}\nsensing: {range: 10}\n"
+      "algorithm: {name: coverage, grid: truncated_octahedron}\n"
+      "stop: {max_rounds: 400, max_seconds: 3000}\n";
+  const scenarios::Scenario scenario = scenarios::LoadScenarioString(yaml, "e2e.yaml", {});
+  const scenarios::RunResult result = scenarios::RunScenario(scenario);
+  EXPECT_TRUE(result.success) << result.stop_reason;
+  std::map<std::string, SummaryValue> summary(result.summary.begin(), result.summary.end());
+  EXPECT_EQ(std::get<int64_t>(summary.at("vertices")), static_cast<int64_t>(n));
+  EXPECT_EQ(std::get<double>(summary.at("occupancy")), 1.0);
+  EXPECT_EQ(std::get<int64_t>(summary.at("shared_vehicles")), 0);
+  EXPECT_GT(std::get<double>(summary.at("seconds_to_full")), 0.0);
+}
+
+}  // namespace
+}  // namespace swarm3d::controllers

@@ -1,0 +1,274 @@
+// Grid search agents driven by hand-built observations (no simulator): consensus on the grid,
+// visited-set and target merging from inbox messages, the unvisited-first move rule, stops judged
+// on the agent's own knowledge, and the evaluator's judgement of those stops.
+#include "controllers/grid_search.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <set>
+#include <vector>
+
+namespace swarm3d::controllers {
+namespace {
+
+using engine::Box;
+using engine::Snapshot;
+using engine::TargetState;
+using engine::Vec3;
+using engine::VehicleState;
+
+constexpr double kSensingM = 10.0;
+
+AgentContext Context(uint32_t id = 0) {
+  AgentContext context;
+  context.id = VehicleId{id};
+  context.vehicle_count = 4;
+  context.region = Box{{0, 0, 0}, {60, 60, 60}};
+  context.sensing_range_m = kSensingM;
+  context.comm_range_m = 30.0;
+  context.seed = 11;
+  return context;
+}
+
+SearchConfig Config(StopRule rule, uint32_t targets_total, uint32_t consensus_rounds = 0) {
+  SearchConfig config;
+  config.stop_rule = rule;
+  config.targets_total = targets_total;
+  config.consensus_rounds = consensus_rounds;
+  return config;
+}
+
+/// Drives one agent round by round: it teleports to its goal, then a round starts.
+struct Driver {
+  SearchAgent& agent;
+  Vec3 position_m;
+  uint64_t round = 0;
+
+  Decision Round(std::span<const Message> inbox = {},
+                 std::span<const TargetSighting> sightings = {}) {
+    Observation o;
+    o.round = round++;
+    o.round_start = true;
+    o.self.pose.position_m = position_m;
+    o.inbox = inbox;
+    o.sightings = sightings;
+    return agent.Step(o);
+  }
+  Decision ArriveAndRound(std::span<const Message> inbox = {},
+                          std::span<const TargetSighting> sightings = {}) {
+    position_m = agent.goal_m();
+    return Round(inbox, sightings);
+  }
+};
+
+Message MessageFrom(uint32_t id, std::shared_ptr<const MessagePayload> payload) {
+  return Message{VehicleId{id}, std::move(payload)};
+}
+
+TEST(GridSearchAgentTest, ConsensusAveragesTheGridSeedAndGoesToTheNearestVertex) {
+  GridSearchAgent agent(Config(StopRule::kKnownCount, 1, 3));
+  agent.Reset(Context());
+  Driver drive{agent, {20, 20, 20}};
+  drive.Round();
+  auto other = std::make_shared<SearchMessage>();
+  other->grid_seed_m = {30, 26, 23};
+  std::vector<Message> inbox = {MessageFrom(1, other)};
+  drive.ArriveAndRound(inbox);
+  // eq. cons3: (own + neighbour) / 2; eq. cons4: the nearest vertex of that grid
+  const Lattice expected(GridKind::kTruncatedOctahedron, kSensingM, GridFrame{{25, 23, 21.5}});
+  EXPECT_NEAR(agent.lattice().frame().origin_m.x, 25.0, 1e-12);
+  EXPECT_NEAR(agent.lattice().frame().origin_m.z, 21.5, 1e-12);
+  const Vec3 goal = expected.Position(expected.Nearest({20, 20, 20}));
+  EXPECT_NEAR(Distance(agent.goal_m(), goal), 0.0, 1e-9);
+  EXPECT_FALSE(agent.grid_fixed());
+  drive.ArriveAndRound();
+  drive.ArriveAndRound();
+  EXPECT_TRUE(agent.grid_fixed());
+  EXPECT_FALSE(agent.region_keys().empty());
+}
+
+TEST(GridSearchAgentTest, MergesVisitedVerticesAndTargetsFromNeighbours) {
+  GridSearchAgent agent(Config(StopRule::kKnownCount, 3));
+  agent.Reset(Context());
+  Driver drive{agent, {30, 30, 30}};
+  drive.Round();
+  ASSERT_TRUE(agent.grid_fixed());
+  const auto keys = agent.region_keys();
+  ASSERT_GT(keys.size(), 20u);
+
+  // a neighbour on the same grid sends ten visited vertices and one target
+  auto same = std::make_shared<SearchMessage>();
+  same->grid_seed_m = {30, 30, 30};
+  same->grid_fixed = true;
+  for (size_t n = 0; n < 10; ++n) same->visited.push_back(keys[2 * n]);
+  same->targets.push_back({TargetId{4}, {1, 2, 3}});
+  std::vector<Message> inbox = {MessageFrom(1, same)};
+  drive.Round(inbox);
+  for (size_t n = 0; n < 10; ++n) EXPECT_TRUE(agent.visited(2 * n));
+  EXPECT_FALSE(agent.visited(1));
+  EXPECT_EQ(agent.known_targets().count(4), 1u);
+  const size_t after_first = agent.visited_count();
+  EXPECT_GE(after_first, 10u);
+
+  // a neighbour whose grid is shifted by a whole lattice vector names the same vertices by other
+  // indices: its keys are converted through positions
+  const Lattice mine = agent.lattice();
+  const Vec3 shift = mine.Position({1, 0, 0}) - mine.Position({0, 0, 0});
+  const Lattice theirs(GridKind::kTruncatedOctahedron, kSensingM,
+                       GridFrame{Vec3{30, 30, 30} - shift});
+  const VertexIndex target_vertex = VertexFromKey(keys[1]);
+  auto shifted = std::make_shared<SearchMessage>();
+  shifted->grid_seed_m = Vec3{30, 30, 30} - shift;
+  shifted->grid_fixed = true;
+  shifted->visited.push_back(VertexKey(theirs.Nearest(mine.Position(target_vertex))));
+  inbox = {MessageFrom(2, shifted)};
+  drive.Round(inbox);
+  EXPECT_TRUE(agent.visited(1));
+
+  // a grid that differs by other than a lattice vector (consensus never met) shares no vertices
+  const size_t before_foreign = agent.visited_count();
+  auto foreign = std::make_shared<SearchMessage>();
+  foreign->grid_seed_m = {34, 30, 30};
+  foreign->grid_fixed = true;
+  const Lattice other(GridKind::kTruncatedOctahedron, kSensingM, GridFrame{foreign->grid_seed_m});
+  for (size_t n = 0; n < keys.size(); ++n) {
+    foreign->visited.push_back(VertexKey(other.Nearest(mine.Position(VertexFromKey(keys[n])))));
+  }
+  inbox = {MessageFrom(3, foreign)};
+  drive.Round(inbox);
+  EXPECT_EQ(agent.visited_count(), before_foreign);
+
+  // the agent's broadcast carries what it knows
+  const Decision d = drive.Round();
+  const auto* sent = dynamic_cast<const SearchMessage*>(d.broadcast.get());
+  ASSERT_NE(sent, nullptr);
+  EXPECT_TRUE(sent->grid_fixed);
+  EXPECT_EQ(sent->visited.size(), agent.visited_count());
+  ASSERT_EQ(sent->targets.size(), 1u);
+  EXPECT_EQ(sent->targets[0].id.value, 4u);
+}
+
+TEST(GridSearchAgentTest, MovesToAnUnvisitedNeighbourWhileOneExists) {
+  GridSearchAgent agent(Config(StopRule::kKnownCount, 1));
+  agent.Reset(Context());
+  Driver drive{agent, {30, 30, 30}};
+  drive.Round();
+  const Lattice lattice = agent.lattice();
+  const VertexIndex start = lattice.Nearest({30, 30, 30});
+  const auto neighbours = lattice.Neighbours(start, Neighbourhood::kFace);
+  ASSERT_EQ(neighbours.size(), 14u);
+  // every neighbour but one is known visited
+  auto message = std::make_shared<SearchMessage>();
+  message->grid_seed_m = {30, 30, 30};
+  message->grid_fixed = true;
+  for (size_t n = 1; n < neighbours.size(); ++n)
+    message->visited.push_back(VertexKey(neighbours[n]));
+  std::sort(message->visited.begin(), message->visited.end());
+  std::vector<Message> inbox = {MessageFrom(1, message)};
+  drive.ArriveAndRound(inbox);
+  EXPECT_NEAR(Distance(agent.goal_m(), lattice.Position(neighbours[0])), 0.0, 1e-9);
+  // once all are visited it still moves, to some neighbour
+  drive.ArriveAndRound();
+  const VertexIndex now = lattice.Nearest(agent.goal_m());
+  const auto around = lattice.Neighbours(lattice.Nearest(drive.position_m), Neighbourhood::kFace);
+  EXPECT_NE(std::find(around.begin(), around.end(), now), around.end());
+}
+
+TEST(GridSearchAgentTest, KnownCountStopsOnlyOnItsOwnKnowledge) {
+  GridSearchAgent agent(Config(StopRule::kKnownCount, 2));
+  agent.Reset(Context());
+  Driver drive{agent, {30, 30, 30}};
+  EXPECT_FALSE(drive.Round().done);
+  const TargetSighting seen[] = {{TargetId{0}, {31, 30, 30}}};
+  EXPECT_FALSE(drive.ArriveAndRound({}, seen).done);
+  EXPECT_FALSE(drive.ArriveAndRound().done);
+  // the second target is known only once a neighbour's message says so
+  auto message = std::make_shared<SearchMessage>();
+  message->targets.push_back({TargetId{1}, {5, 5, 5}});
+  std::vector<Message> inbox = {MessageFrom(3, message)};
+  const Decision d = drive.ArriveAndRound(inbox);
+  EXPECT_TRUE(d.done);
+  EXPECT_TRUE(agent.done());
+  // a stopped agent holds its vertex (eq. stop2)
+  EXPECT_EQ(agent.goal_m(), drive.position_m);
+  EXPECT_TRUE(drive.ArriveAndRound().done);
+  EXPECT_EQ(agent.goal_m(), drive.position_m);
+}
+
+TEST(GridSearchAgentTest, UnknownCountStopsWhenItsMapIsComplete) {
+  GridSearchAgent agent(Config(StopRule::kUnknownCount, 0));
+  agent.Reset(Context());
+  Driver drive{agent, {30, 30, 30}};
+  EXPECT_FALSE(drive.Round().done);
+  const auto keys = agent.region_keys();
+  auto message = std::make_shared<SearchMessage>();
+  message->grid_seed_m = {30, 30, 30};
+  message->grid_fixed = true;
+  message->visited.assign(keys.begin(), keys.end() - 1);
+  std::vector<Message> inbox = {MessageFrom(1, message)};
+  // all but one vertex known: not done; a sighting does not change that
+  const TargetSighting seen[] = {{TargetId{0}, {31, 30, 30}}};
+  EXPECT_FALSE(drive.Round(inbox, seen).done || agent.visited_count() == keys.size());
+  message = std::make_shared<SearchMessage>(*message);
+  message->visited.assign(keys.begin(), keys.end());
+  inbox = {MessageFrom(1, message)};
+  EXPECT_TRUE(drive.Round(inbox).done);
+}
+
+TEST(GridSearchAgentTest, WalksTheRegionVertexSetOnly) {
+  GridSearchAgent agent(Config(StopRule::kUnknownCount, 0));
+  agent.Reset(Context());
+  Driver drive{agent, {5, 5, 5}};
+  drive.Round();
+  const auto keys = agent.region_keys();
+  const std::set<uint64_t> region(keys.begin(), keys.end());
+  for (int k = 0; k < 300 && !agent.done(); ++k) {
+    drive.ArriveAndRound();
+    EXPECT_EQ(region.count(VertexKey(agent.lattice().Nearest(agent.goal_m()))), 1u);
+  }
+  // a lone agent's walk on the unvisited-first rule covers the whole map in the end
+  EXPECT_TRUE(agent.done());
+  EXPECT_EQ(agent.visited_count(), keys.size());
+}
+
+TEST(SearchAlgorithmTest, JudgesStopsAgainstTheTrueTargets) {
+  RunContext run;
+  run.targets_total = 1;
+  const AlgorithmInfo info = GridSearchAlgorithmInfo();
+  auto algorithm = info.make(DefaultParams(info.params), run);
+  auto agent = algorithm->MakeAgent(VehicleId{0});
+  agent->Reset(Context());
+  auto* search = dynamic_cast<SearchAgent*>(agent.get());
+  ASSERT_NE(search, nullptr);
+  Driver drive{*search, {30, 30, 30}};
+  drive.Round();
+
+  Snapshot snapshot;
+  snapshot.vehicles.push_back(VehicleState{});
+  snapshot.targets.push_back(TargetState{});
+  Agent* agents[] = {agent.get()};
+  std::vector<double> row;
+  algorithm->EndRound(snapshot, agents, row);
+  ASSERT_EQ(row.size(), algorithm->MetricColumns().size());
+  EXPECT_FALSE(algorithm->Finished());
+
+  // the agent is told of a target the world does not count as found: a wrong stop
+  auto message = std::make_shared<SearchMessage>();
+  message->targets.push_back({TargetId{0}, {1, 1, 1}});
+  std::vector<Message> inbox = {MessageFrom(1, message)};
+  drive.ArriveAndRound(inbox);
+  row.clear();
+  algorithm->EndRound(snapshot, agents, row);
+  EXPECT_TRUE(algorithm->Finished());
+  EXPECT_FALSE(algorithm->Success());
+  bool stop_correct = true;
+  for (const auto& [key, value] : algorithm->Summarize()) {
+    if (key == "stop_correct") stop_correct = std::get<bool>(value);
+  }
+  EXPECT_FALSE(stop_correct);
+  EXPECT_EQ(algorithm->Draw(snapshot).headline, "targets 0/1");
+}
+
+}  // namespace
+}  // namespace swarm3d::controllers

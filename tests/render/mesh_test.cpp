@@ -1,0 +1,85 @@
+// Asset lookup (compiled-in folder, SWARM3D_ASSETS override, clear errors) and OBJ loading.
+#include "render/mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace swarm3d::render {
+namespace {
+
+std::filesystem::path TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("swarm3d_mesh_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string ErrorOf(const std::string& path) {
+  try {
+    LoadObjMesh(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MeshTest, ShippedMeshesLoadWithUnitNormals) {
+  for (const char* name : {"uav.obj", "auv.obj"}) {
+    const Mesh mesh = LoadObjMesh(AssetPath(name));
+    EXPECT_GT(mesh.VertexCount(), 100) << name;
+    EXPECT_EQ(mesh.VertexCount() % 3, 0);
+    ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
+    size_t nose = 0;
+    for (size_t i = 0; i < mesh.normals.size(); i += 3) {
+      const double n = std::sqrt(mesh.normals[i] * mesh.normals[i] +
+                                 mesh.normals[i + 1] * mesh.normals[i + 1] +
+                                 mesh.normals[i + 2] * mesh.normals[i + 2]);
+      EXPECT_NEAR(n, 1.0, 1e-5);
+      if (mesh.positions[i] > mesh.positions[nose]) nose = i;
+    }
+    // the furthest point along +x (the centreline) is the nose tip, on the axis, at x = 1
+    EXPECT_NEAR(mesh.positions[nose], 1.0f, 1e-4) << name;
+    EXPECT_LT(std::abs(mesh.positions[nose + 1]), 0.05f) << name;
+    EXPECT_LT(std::abs(mesh.positions[nose + 2]), 0.1f) << name;
+  }
+}
+
+TEST(MeshTest, PolygonsAreFannedAndNegativeIndicesResolve) {
+  const auto path = (TempDir("fan") / "quad.obj").string();
+  std::ofstream(path) << "# a unit quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n"
+                         "f 1//1 2//1 3//1 4//1\nf -4 -3 -2\n";
+  const Mesh mesh = LoadObjMesh(path);
+  EXPECT_EQ(mesh.VertexCount(), 9);
+  EXPECT_FLOAT_EQ(mesh.normals[2], 1.0f);
+}
+
+TEST(MeshTest, BadFilesNameFileAndLine) {
+  const auto dir = TempDir("bad");
+  const auto path = (dir / "bad.obj").string();
+  std::ofstream(path) << "v 0 0 0\nv 1 0 0\nf 1 2 7\n";
+  const std::string error = ErrorOf(path);
+  EXPECT_NE(error.find(path + ":3"), std::string::npos) << error;
+  EXPECT_NE(ErrorOf((dir / "none.obj").string()).find("none.obj"), std::string::npos);
+}
+
+TEST(MeshTest, MissingAssetNamesTheFileAndEnvOverridesTheFolder) {
+  const auto dir = TempDir("assets");
+  std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  ASSERT_EQ(setenv("SWARM3D_ASSETS", dir.c_str(), 1), 0);
+  EXPECT_EQ(AssetPath("tri.obj"), (dir / "tri.obj").string());
+  try {
+    AssetPath("uav.obj");
+    ADD_FAILURE() << "no error for a missing asset";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "uav.obj").string()), std::string::npos);
+  }
+  unsetenv("SWARM3D_ASSETS");
+  EXPECT_NO_THROW(AssetPath("uav.obj"));
+}
+
+}  // namespace
+}  // namespace swarm3d::render

@@ -1,0 +1,302 @@
+// A known scene seen from straight above: pixels are probed where the vehicle, the target and
+// a box edge must project (closed-form pinhole maths, not the renderer's), and background
+// elsewhere.
+#include "render/scene_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "render/osmesa_context.h"
+#include "render/png_writer.h"
+
+namespace swarm3d::render {
+namespace {
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+constexpr double kEyeZ = 35.0;
+
+struct Rgb8 {
+  int r, g, b;
+};
+
+Rgb8 At(const Image& image, int x, int y) {
+  const uint8_t* p = image.Pixel(x, y);
+  return {p[0], p[1], p[2]};
+}
+
+// pinhole camera at (5, 5, kEyeZ) looking down −z, image x along +x and image up along +y
+void Project(const engine::Vec3& p, int& x, int& y) {
+  const double f = 1.0 / std::tan(20.0 * 3.14159265358979323846 / 180.0);
+  const double depth = kEyeZ - p.z;
+  x = static_cast<int>(std::floor(kWidth / 2.0 + (p.x - 5.0) * f / depth * kHeight / 2.0));
+  y = static_cast<int>(std::floor(kHeight / 2.0 - (p.y - 5.0) * f / depth * kHeight / 2.0));
+}
+
+bool IsBackground(Rgb8 c) {
+  return std::abs(c.r - std::lround(palette::kBackground.r * 255)) <= 1 &&
+         std::abs(c.g - std::lround(palette::kBackground.g * 255)) <= 1 &&
+         std::abs(c.b - std::lround(palette::kBackground.b * 255)) <= 1;
+}
+bool IsOrange(Rgb8 c) { return c.r > 150 && c.g > 70 && c.g < 200 && c.b < 100 && c.r > c.g; }
+bool IsRed(Rgb8 c) { return c.r > 120 && c.g < 90 && c.b < 90; }
+bool IsGreen(Rgb8 c) { return c.g > 120 && c.r < 120 && c.b < 140; }
+
+// true when some pixel of the 3×3 block around (x, y) passes the test
+template <typename Pred>
+bool Near(const Image& image, int x, int y, Pred pred) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (pred(At(image, x + dx, y + dy))) return true;
+    }
+  }
+  return false;
+}
+
+class SceneRendererTest : public ::testing::Test {
+ protected:
+  SceneRendererTest() : context_(kWidth, kHeight), renderer_(context_) {
+    snapshot_.region = {{0, 0, 0}, {10, 10, 10}};
+    snapshot_.sensing_range_m = 2.0;
+    engine::VehicleState v;
+    v.pose.position_m = {3.0, 6.0, 8.0};
+    snapshot_.vehicles.push_back(v);
+    engine::TargetState t;
+    t.position_m = {7.0, 3.0, 5.0};
+    snapshot_.targets.push_back(t);
+    camera_.eye_m = {5, 5, kEyeZ};
+    camera_.target_m = {5, 5, 5};
+    camera_.up = {0, 1, 0};
+    camera_.near_m = 1.0;
+    camera_.far_m = 100.0;
+    spec_.width = kWidth;
+    spec_.height = kHeight;
+    spec_.show_sensing = false;
+  }
+
+  Image Render() {
+    renderer_.Draw(snapshot_, overlay_, camera_, spec_, nullptr);
+    Image image(kWidth, kHeight);
+    context_.ReadRgb(image.rgb);
+    return image;
+  }
+
+  OsmesaContext context_;
+  SceneRenderer renderer_;
+  engine::Snapshot snapshot_;
+  controllers::Overlay overlay_;
+  Camera camera_;
+  scenarios::RenderSpec spec_;
+};
+
+TEST_F(SceneRendererTest, VehicleTargetAndEdgeProjectWhereExpected) {
+  const Image image = Render();
+  int x = 0, y = 0;
+  Project(snapshot_.vehicles[0].pose.position_m, x, y);
+  EXPECT_TRUE(Near(image, x, y, IsOrange)) << "vehicle at pixel " << x << "," << y;
+  Project(snapshot_.targets[0].position_m, x, y);
+  EXPECT_TRUE(IsRed(At(image, x, y))) << "target at pixel " << x << "," << y;
+  // the top edge y = 0, z = 10, probed at x = 5
+  Project({5.0, 0.0, 10.0}, x, y);
+  EXPECT_TRUE(Near(image, x, y, [](Rgb8 c) { return c.r + c.g + c.b > 200 && c.b > c.r; }))
+      << "box edge at pixel " << x << "," << y;
+  // background: the frame's corners, and the mirror images of vehicle and target
+  EXPECT_TRUE(IsBackground(At(image, 3, 3)));
+  EXPECT_TRUE(IsBackground(At(image, kWidth - 4, kHeight - 4)));
+  Project({7.0, 6.0, 8.0}, x, y);
+  EXPECT_FALSE(Near(image, x, y, IsOrange));
+  Project({3.0, 3.0, 5.0}, x, y);
+  EXPECT_FALSE(Near(image, x, y, IsRed));
+}
+
+TEST_F(SceneRendererTest, MultisampledRendererDrawsTheSameScene) {
+  SceneRenderer msaa(context_, true);
+  EXPECT_EQ(msaa.Samples(), 4);
+  msaa.Draw(snapshot_, overlay_, camera_, spec_, nullptr);
+  Image image(kWidth, kHeight);
+  context_.ReadRgb(image.rgb);
+  int x = 0, y = 0;
+  Project(snapshot_.vehicles[0].pose.position_m, x, y);
+  EXPECT_TRUE(Near(image, x, y, IsOrange));
+  Project(snapshot_.targets[0].position_m, x, y);
+  EXPECT_TRUE(IsRed(At(image, x, y)));
+  EXPECT_TRUE(IsBackground(At(image, 3, 3)));
+}
+
+TEST_F(SceneRendererTest, FoundTargetTurnsGreenAndFailedVehicleGrey) {
+  snapshot_.targets[0].found = true;
+  snapshot_.vehicles[0].alive = false;
+  const Image image = Render();
+  int x = 0, y = 0;
+  Project(snapshot_.targets[0].position_m, x, y);
+  EXPECT_TRUE(IsGreen(At(image, x, y)));
+  Project(snapshot_.vehicles[0].pose.position_m, x, y);
+  EXPECT_FALSE(Near(image, x, y, IsOrange));
+  EXPECT_TRUE(Near(image, x, y, [](Rgb8 c) {
+    return c.r > 60 && std::abs(c.r - c.g) < 12 && std::abs(c.g - c.b) < 16;
+  }));
+}
+
+TEST_F(SceneRendererTest, SensingSphereTintsAroundTheVehicle) {
+  int x = 0, y = 0;
+  // a point 1.2 m from the vehicle, inside its 2 m sensing sphere's outline
+  Project(snapshot_.vehicles[0].pose.position_m + engine::Vec3{0.0, -1.2, 0.0}, x, y);
+  EXPECT_TRUE(IsBackground(At(Render(), x, y)));
+  spec_.show_sensing = true;
+  const Rgb8 tinted = At(Render(), x, y);
+  EXPECT_FALSE(IsBackground(tinted));
+  EXPECT_GT(tinted.b, tinted.r);
+}
+
+TEST_F(SceneRendererTest, GridVerticesDrawnInTwoColoursOnlyWhenShown) {
+  overlay_.points.push_back({{2.0, 2.0, 5.0}, controllers::OverlayPoint::Style::kVacant});
+  overlay_.points.push_back({{8.0, 8.0, 5.0}, controllers::OverlayPoint::Style::kOccupied});
+  int xv = 0, yv = 0, xo = 0, yo = 0;
+  Project(overlay_.points[0].position_m, xv, yv);
+  Project(overlay_.points[1].position_m, xo, yo);
+  const Image shown = Render();
+  const Rgb8 vacant = At(shown, xv, yv);
+  const Rgb8 occupied = At(shown, xo, yo);
+  EXPECT_FALSE(IsBackground(vacant));
+  EXPECT_FALSE(IsBackground(occupied));
+  EXPECT_GT(occupied.g - occupied.r, vacant.g - vacant.r + 50);
+  spec_.show_grid = false;
+  const Image hidden = Render();
+  EXPECT_TRUE(IsBackground(At(hidden, xv, yv)));
+  EXPECT_TRUE(IsBackground(At(hidden, xo, yo)));
+}
+
+TEST_F(SceneRendererTest, ThousandsOfVehiclesUseImpostorsAtTheSamePlaces) {
+  // the extra vehicles sit far below the probed one, on the floor
+  for (size_t i = 0; i < SceneRenderer::kMaxMeshVehicles; ++i) {
+    engine::VehicleState v;
+    v.id.value = static_cast<uint32_t>(i + 1);
+    v.pose.position_m = {0.5 + 0.006 * static_cast<double>(i), 9.5, 0.5};
+    snapshot_.vehicles.push_back(v);
+  }
+  const Image image = Render();
+  int x = 0, y = 0;
+  Project(snapshot_.vehicles[0].pose.position_m, x, y);
+  EXPECT_TRUE(Near(image, x, y, IsOrange));
+}
+
+// with a stand-in mesh that lies only ahead of the vehicle (x in [0, 1]), the drawn pixels sit
+// on the side the heading points to: eq. 2, positive pitch is nose down
+struct Centroid {
+  double x = 0, y = 0;
+  int count = 0;
+};
+
+Centroid OrangeCentroid(const Image& image) {
+  Centroid c;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!IsOrange(At(image, x, y))) continue;
+      c.x += x;
+      c.y += y;
+      ++c.count;
+    }
+  }
+  if (c.count > 0) {
+    c.x /= c.count;
+    c.y /= c.count;
+  }
+  return c;
+}
+
+TEST(SceneRendererHeadingTest, MeshPointsAlongYawAndPitch) {
+  const auto dir = std::filesystem::temp_directory_path() / "swarm3d_heading_assets";
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"uav.obj", "auv.obj"}) {
+    std::ofstream(dir / name) << "v 0 -0.3 -0.3\nv 1 -0.3 -0.3\nv 1 0.3 -0.3\nv 0 0.3 -0.3\n"
+                                 "v 0 -0.3 0.3\nv 1 -0.3 0.3\nv 1 0.3 0.3\nv 0 0.3 0.3\n"
+                                 "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  }
+  ASSERT_EQ(setenv("SWARM3D_ASSETS", dir.c_str(), 1), 0);
+  OsmesaContext context(kWidth, kHeight);
+  SceneRenderer renderer(context);
+  unsetenv("SWARM3D_ASSETS");
+  engine::Snapshot snapshot;
+  snapshot.region = {{0, 0, 0}, {10, 10, 10}};
+  snapshot.vehicles.resize(1);
+  snapshot.vehicles[0].pose.position_m = {5, 5, 5};
+  scenarios::RenderSpec spec;
+  spec.show_sensing = false;
+  spec.show_grid = false;
+  Camera side;  // looking along +y: image right is +x, image up is +z
+  side.eye_m = {5, -7, 5};
+  side.target_m = {5, 5, 5};
+  side.near_m = 1.0;
+  side.far_m = 100.0;
+  auto render = [&](double yaw_rad, double pitch_rad, const Camera& camera) {
+    snapshot.vehicles[0].pose.yaw_rad = yaw_rad;
+    snapshot.vehicles[0].pose.pitch_rad = pitch_rad;
+    renderer.Draw(snapshot, {}, camera, spec, nullptr);
+    Image image(kWidth, kHeight);
+    context.ReadRgb(image.rgb);
+    return OrangeCentroid(image);
+  };
+  double cx = 0, cy = 0;
+  ASSERT_TRUE(ProjectToPixel(side, kWidth, kHeight, {5, 5, 5}, cx, cy));
+  const Centroid level = render(0.0, 0.0, side);
+  ASSERT_GT(level.count, 20);
+  EXPECT_GT(level.x, cx + 3);
+  EXPECT_NEAR(level.y, cy, 1.5);
+  const Centroid down = render(0.0, 1.0, side);  // nose down: below the centre in the image
+  ASSERT_GT(down.count, 20);
+  EXPECT_GT(down.y, cy + 3);
+  const Centroid up = render(0.0, -1.0, side);
+  EXPECT_LT(up.y, cy - 3);
+  Camera above = side;  // looking down: image up is +y
+  above.eye_m = {5, 5, 17};
+  above.up = {0, 1, 0};
+  ASSERT_TRUE(ProjectToPixel(above, kWidth, kHeight, {5, 5, 5}, cx, cy));
+  const Centroid north = render(1.5707963267948966, 0.0, above);  // yaw 90°: along +y
+  ASSERT_GT(north.count, 20);
+  EXPECT_LT(north.y, cy - 3);
+  EXPECT_NEAR(north.x, cx, 1.5);
+}
+
+TEST(TrailHistoryTest, KeepsTheLastPointsOfEachTrail) {
+  TrailHistory trails;
+  engine::Snapshot s;
+  s.vehicles.resize(2);
+  engine::TargetState moving;
+  moving.kind = engine::TargetKind::kMoving;
+  s.targets = {engine::TargetState{}, moving};
+  for (int k = 0; k < 5; ++k) {
+    s.vehicles[0].pose.position_m = {static_cast<double>(k), 0, 0};
+    trails.Record(s, 3);
+  }
+  ASSERT_EQ(trails.Vehicles().size(), 2u);
+  ASSERT_EQ(trails.Vehicles()[0].size(), 3u);
+  EXPECT_EQ(trails.Vehicles()[0].front().x, 2.0);
+  EXPECT_EQ(trails.Vehicles()[0].back().x, 4.0);
+  EXPECT_TRUE(trails.Targets()[0].empty());
+  EXPECT_EQ(trails.Targets()[1].size(), 3u);
+}
+
+TEST(LegendTest, NamesOnlyWhatIsShown) {
+  engine::Snapshot s;
+  s.vehicles.resize(1);
+  scenarios::RenderSpec spec;
+  spec.medium = engine::Medium::kWater;
+  controllers::Overlay overlay;
+  auto legend = Legend(s, overlay, spec);
+  ASSERT_EQ(legend.size(), 1u);
+  EXPECT_EQ(legend[0].label, "AUV");
+  s.targets.resize(1);
+  s.targets[0].found = true;
+  overlay.points.push_back({{0, 0, 0}, controllers::OverlayPoint::Style::kSlot});
+  legend = Legend(s, overlay, spec);
+  ASSERT_EQ(legend.size(), 3u);
+  EXPECT_EQ(legend[1].label, "target found");
+  EXPECT_EQ(legend[2].label, "formation slot");
+}
+
+}  // namespace
+}  // namespace swarm3d::render

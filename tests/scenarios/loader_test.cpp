@@ -1,0 +1,369 @@
+#include "scenarios/loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace swarm3d::scenarios {
+namespace {
+
+using controllers::AlgorithmInfo;
+using controllers::ParamKind;
+using controllers::ParamSpec;
+
+/// The LoadError message of loading text (with sets) against the registry, or "" when it loads.
+std::string ErrorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    LoadScenarioString(text, "scenarios/x.yaml", sets);
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// An algorithm with one parameter of every kind, and a context check on "gain".
+std::vector<AlgorithmInfo> FakeAlgorithms() {
+  AlgorithmInfo info;
+  info.name = "probe";
+  info.doc = "test algorithm";
+  const auto spec = [](std::string key, ParamKind kind, controllers::ParamValue value,
+                       double min, double max, bool min_exclusive = false) {
+    ParamSpec p;
+    p.key = std::move(key);
+    p.kind = kind;
+    p.default_value = std::move(value);
+    p.min = min;
+    p.max = max;
+    p.min_exclusive = min_exclusive;
+    return p;
+  };
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const ParamSpec flag = spec("flag", ParamKind::kBool, false, -kInf, kInf);
+  const ParamSpec steps = spec("steps", ParamKind::kInt, int64_t{3}, 1, 10);
+  const ParamSpec gain = spec("gain", ParamKind::kNumber, 1.0, 0, 100, true);
+  ParamSpec grid = spec("grid", ParamKind::kChoice, std::string("cube"), -kInf, kInf);
+  grid.choices = {"cube", "truncated_octahedron", "hexagonal_prism"};
+  const ParamSpec weights =
+      spec("weights", ParamKind::kNumberList, std::vector<double>{1.0}, 0, 1);
+  info.params = {flag, steps, gain, grid, weights};
+  info.make = [](const controllers::ParamSet& set, const controllers::RunContext& run)
+      -> std::unique_ptr<controllers::Algorithm> {
+    if (set.Number("gain") > 5.0) throw controllers::ParamError("gain", "too high for this run");
+    if (set.Int("steps") > run.world.vehicle_count) {
+      throw controllers::ParamError("steps", "exceeds the vehicle count");
+    }
+    return nullptr;
+  };
+  return {info};
+}
+
+std::string ProbeErrorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  const std::vector<AlgorithmInfo> algorithms = FakeAlgorithms();
+  try {
+    LoadScenarioString(text, "probe.yaml", sets, algorithms);
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Loader, EmptyFileGetsEveryDefault) {
+  Warnings warnings;
+  const Scenario s = LoadScenarioString("", "scenarios/empty.yaml", {}, &warnings);
+  EXPECT_EQ(s.name, "empty");
+  EXPECT_EQ(s.world.seed, 1u);
+  EXPECT_EQ(s.world.trial, 0u);
+  EXPECT_DOUBLE_EQ(s.world.dt_s, 0.01);
+  EXPECT_EQ(s.world.region.max, (engine::Vec3{100, 100, 100}));
+  EXPECT_EQ(s.world.vehicle_count, 10u);
+  EXPECT_EQ(s.world.profile.name, "quadrotor");
+  EXPECT_EQ(s.world.placement.kind, engine::PlacementConfig::Kind::kUniformBox);
+  // the default placement box keeps a vehicle radius off the walls
+  const double r = s.world.profile.radius_m;
+  EXPECT_EQ(s.world.placement.box.min, (engine::Vec3{r, r, r}));
+  EXPECT_TRUE(s.world.placement.random_heading);
+  EXPECT_DOUBLE_EQ(s.world.comms.range_m, 100.0);
+  EXPECT_DOUBLE_EQ(s.world.sensing.range_m, 10.0);
+  EXPECT_EQ(s.algorithm.name, "rendezvous");
+  // every schema key of the algorithm is filled with its default
+  const auto* info = controllers::FindAlgorithm("rendezvous");
+  ASSERT_NE(info, nullptr);
+  for (const auto& spec : info->params) {
+    ASSERT_TRUE(s.algorithm.params.Has(spec.key)) << spec.key;
+    EXPECT_EQ(s.algorithm.params.values().at(spec.key), spec.default_value) << spec.key;
+  }
+  EXPECT_EQ(s.stop.max_rounds, 1000u);
+  EXPECT_TRUE(s.output.dir.empty());
+  EXPECT_FALSE(s.render.enabled);
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(Loader, ReadsEverySection) {
+  const Scenario s = LoadScenarioString(R"(
+name: demo
+seed: 42
+trial: 3
+dt: 0.02
+region: {min: [-10, -10, 0], max: [10, 10, 20]}
+vehicles:
+  count: 2
+  profile: fixed_wing
+  v_max: 6
+  placement:
+    positions: [[0, 0, 5], [3, 0, 5]]
+    heading: 0.5
+  physical_collisions: true
+comms: {range: 30, loss: 0.1, failures: {at: [{id: 1, time: 2.5}], random_rate: 0.01, random_max: 1}}
+sensing: {range: 4, detect: at_vertices}
+targets:
+  static: {layout: clustered, count: 6, clusters: 2, spread: 1.5}
+  moving: {count: 1, speed: 0.5}
+  intruders: {count: 2, speed: 2}
+stop: {max_rounds: 50, max_seconds: 30}
+output: {dir: /tmp/demo, metrics: false}
+render: {enabled: true, size: [640, 480], every_seconds: 0.5, camera: follow, links: false}
+)",
+                                        "demo.yaml", {});
+  EXPECT_EQ(s.name, "demo");
+  EXPECT_EQ(s.world.seed, 42u);
+  EXPECT_EQ(s.world.trial, 3u);
+  EXPECT_EQ(s.world.region.min, (engine::Vec3{-10, -10, 0}));
+  EXPECT_EQ(s.world.profile.name, "fixed_wing");
+  EXPECT_DOUBLE_EQ(s.world.profile.v_max_m_s, 6.0);
+  EXPECT_DOUBLE_EQ(s.world.profile.v_min_m_s, 2.0);  // from the profile
+  EXPECT_EQ(s.world.placement.kind, engine::PlacementConfig::Kind::kList);
+  ASSERT_EQ(s.world.placement.positions_m.size(), 2u);
+  EXPECT_EQ(s.world.placement.positions_m[1], (engine::Vec3{3, 0, 5}));
+  EXPECT_FALSE(s.world.placement.random_heading);
+  EXPECT_DOUBLE_EQ(s.world.placement.yaw_rad, 0.5);
+  EXPECT_TRUE(s.world.physical_collisions);
+  ASSERT_EQ(s.world.comms.failures.at.size(), 1u);
+  EXPECT_EQ(s.world.comms.failures.at[0].id.value, 1u);
+  EXPECT_DOUBLE_EQ(s.world.comms.failures.at[0].time_s, 2.5);
+  EXPECT_EQ(s.world.sensing.detect, engine::DetectMode::kAtVertices);
+  EXPECT_EQ(s.world.targets.layout, engine::TargetsConfig::Layout::kClustered);
+  EXPECT_EQ(s.world.targets.static_count, 6u);
+  EXPECT_EQ(s.world.targets.intruder_count, 2u);
+  EXPECT_EQ(s.stop.max_rounds, 50u);
+  EXPECT_EQ(s.output.dir, "/tmp/demo");
+  EXPECT_FALSE(s.output.metrics);
+  EXPECT_TRUE(s.render.enabled);
+  EXPECT_EQ(s.render.width, 640);
+  EXPECT_EQ(s.render.every_rounds, 0u);  // every_seconds alone switches the round cadence off
+  EXPECT_DOUBLE_EQ(s.render.every_seconds, 0.5);
+  EXPECT_EQ(s.render.camera, RenderSpec::Camera::kFollow);
+  EXPECT_FALSE(s.render.show_links);
+}
+
+TEST(LoaderErrors, OutOfRangeNamesFileLineAndKey) {
+  EXPECT_EQ(ErrorOf("seed: 1\ncomms:\n  range: -3\n"),
+            "scenarios/x.yaml:3: comms.range: must be > 0 (got -3)");
+  EXPECT_EQ(ErrorOf("comms: {loss: 1.5}"),
+            "scenarios/x.yaml:1: comms.loss: must be in [0, 1] (got 1.5)");
+  EXPECT_EQ(ErrorOf("\n\nvehicles:\n  count: 0\n"),
+            "scenarios/x.yaml:4: vehicles.count: must be in [1, 1000000] (got 0)");
+}
+
+TEST(LoaderErrors, UnknownKeySuggestsTheClosest) {
+  EXPECT_EQ(ErrorOf("comms:\n  rnage: 5\n"),
+            "scenarios/x.yaml:2: comms.rnage: unknown key (did you mean 'range'?)");
+  EXPECT_EQ(ErrorOf("vehicle: {count: 3}"),
+            "scenarios/x.yaml:1: vehicle: unknown key (did you mean 'vehicles'?)");
+  EXPECT_EQ(ErrorOf("comms:\n  colour: 5\n"), "scenarios/x.yaml:2: comms.colour: unknown key");
+  EXPECT_EQ(ErrorOf("algorithm:\n  name: rendezvous\n  meet_radius: 3\n"),
+            "scenarios/x.yaml:3: algorithm.meet_radius: unknown key (did you mean "
+            "'meet_radius_m'?)");
+  EXPECT_EQ(ErrorOf("algorithm: {name: rendezvus}"),
+            "scenarios/x.yaml:1: algorithm.name: unknown algorithm 'rendezvus' (did you mean "
+            "'rendezvous'?); known: " +
+                [] {
+                  std::string names;
+                  for (const auto& a : controllers::Algorithms()) {
+                    names += (names.empty() ? "" : (&a == &controllers::Algorithms().back()
+                                                        ? " or "
+                                                        : ", ")) +
+                             a.name;
+                  }
+                  return names;
+                }());
+}
+
+TEST(LoaderErrors, WrongTypes) {
+  EXPECT_EQ(ErrorOf("seed: abc"), "scenarios/x.yaml:1: seed: expected a whole number (got abc)");
+  EXPECT_EQ(ErrorOf("dt: \"0.1\""), "scenarios/x.yaml:1: dt: expected a number (got \"0.1\")");
+  EXPECT_EQ(ErrorOf("vehicles:\n  physical_collisions: maybe"),
+            "scenarios/x.yaml:2: vehicles.physical_collisions: expected true or false (got maybe)");
+  EXPECT_EQ(ErrorOf("comms: 5"), "scenarios/x.yaml:1: comms: expected a mapping of keys (got 5)");
+  EXPECT_EQ(ErrorOf("vehicles: {profile: blimp}"),
+            "scenarios/x.yaml:1: vehicles.profile: must be quadrotor, fixed_wing, hovering_auv "
+            "or torpedo_auv (got blimp)");
+  EXPECT_EQ(ErrorOf("[1, 2]"),
+            "scenarios/x.yaml:1: expected a mapping of keys at the top level (got [1, 2])");
+  EXPECT_EQ(ErrorOf("comms: {range: 5, range: 6}"),
+            "scenarios/x.yaml:1: comms.range: duplicate key");
+}
+
+TEST(LoaderErrors, BadListLengths) {
+  EXPECT_EQ(ErrorOf("region:\n  size: [100, 100]\n"),
+            "scenarios/x.yaml:2: region.size: expected [x, y, z] (got [100, 100])");
+  EXPECT_EQ(ErrorOf("region: {size: [10, x, 10]}"),
+            "scenarios/x.yaml:1: region.size[1]: expected a number (got x)");
+  EXPECT_EQ(ErrorOf("vehicles:\n  count: 3\n  placement:\n    positions: [[1, 1, 1], [2, 2, 2]]\n"),
+            "scenarios/x.yaml:4: vehicles.placement.positions: has 2 entries but vehicles.count "
+            "is 3");
+  EXPECT_EQ(ErrorOf("render: {size: [640]}"),
+            "scenarios/x.yaml:1: render.size: expected a list of 2 numbers (got [640])");
+}
+
+TEST(LoaderErrors, MissingKeyPointsAtItsParent) {
+  EXPECT_EQ(ErrorOf("vehicles:\n  count: 2\n  placement:\n    kind: list\n"),
+            "scenarios/x.yaml:3: vehicles.placement.positions: missing (kind: list needs "
+            "positions)");
+  EXPECT_EQ(ErrorOf("comms:\n  failures:\n    at:\n      - {id: 1}\n"),
+            "scenarios/x.yaml:4: comms.failures.at[0].time: missing");
+  EXPECT_EQ(ErrorOf("region:\n  min: [0, 0, 0]\n"),
+            "scenarios/x.yaml:1: region.max: missing (region needs both min and max)");
+}
+
+TEST(LoaderErrors, CrossChecks) {
+  EXPECT_EQ(ErrorOf("vehicles: {count: 3}\ncomms: {failures: {at: [{id: 3, time: 1}]}}"),
+            "scenarios/x.yaml:2: comms.failures.at[0].id: must be in [0, 2] (got 3)");
+  EXPECT_EQ(ErrorOf("vehicles: {profile: fixed_wing, v_max: 1}"),
+            "scenarios/x.yaml:1: vehicles.v_max: v_min must be <= v_max (v_min 2, v_max 1)");
+  EXPECT_EQ(ErrorOf("vehicles:\n  placement:\n    positions:\n      - [1, 1, 1]\n      - [1, 1, 200]\n"),
+            "scenarios/x.yaml:5: vehicles.placement.positions[1]: must be inside the region, a "
+            "radius from the walls");
+  EXPECT_EQ(ErrorOf("region: {min: [0, 0, 0], max: [10, 10, 0]}"),
+            "scenarios/x.yaml:1: region.max: must exceed region.min on every axis (got [10, 10, 0])");
+  EXPECT_EQ(ErrorOf("vehicles:\n  placement: {box: {min: [0, 0, 0], max: [50, 50, 150]}}"),
+            "scenarios/x.yaml:2: vehicles.placement.box.max: the placement box must lie inside "
+            "the region");
+  EXPECT_EQ(ErrorOf("render: {every_rounds: 2, every_seconds: 1}"),
+            "scenarios/x.yaml:1: render.every_seconds: set only one of every_rounds and "
+            "every_seconds");
+  EXPECT_EQ(ErrorOf("name: ../escape"),
+            "scenarios/x.yaml:1: name: must be letters, digits, '_', '-' or '.' (it names the "
+            "output folder) (got ../escape)");
+}
+
+TEST(LoaderErrors, YamlSyntaxErrorHasItsLine) {
+  const std::string e = ErrorOf("seed: 1\ncomms: {range: [1, 2\n");
+  EXPECT_EQ(e.rfind("scenarios/x.yaml:", 0), 0u) << e;
+  EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
+}
+
+TEST(LoaderSet, OverridesApplyBeforeValidation) {
+  const Scenario s = LoadScenarioString(
+      "comms:\n  range: 10\nvehicles: {count: 4}\n", "x.yaml",
+      {"comms.range=42", "vehicles.profile=hovering_auv", "region.size=[50, 60, 70]",
+       "targets.static.count=3", "algorithm.meet_radius_m=2", "seed=99"});
+  EXPECT_DOUBLE_EQ(s.world.comms.range_m, 42.0);
+  EXPECT_EQ(s.world.profile.name, "hovering_auv");
+  EXPECT_EQ(s.world.vehicle_count, 4u);
+  EXPECT_EQ(s.world.region.max, (engine::Vec3{50, 60, 70}));
+  EXPECT_EQ(s.world.targets.static_count, 3u);
+  EXPECT_DOUBLE_EQ(s.algorithm.params.Number("meet_radius_m"), 2.0);
+  EXPECT_EQ(s.world.seed, 99u);
+}
+
+TEST(LoaderSet, ErrorsNameTheSetKey) {
+  EXPECT_EQ(ErrorOf("comms: {range: 10}", {"comms.range=-1"}),
+            "scenarios/x.yaml:<--set>: comms.range: must be > 0 (got -1)");
+  EXPECT_EQ(ErrorOf("", {"comms.rnage=1"}),
+            "scenarios/x.yaml:<--set>: comms.rnage: unknown key (did you mean 'range'?)");
+  EXPECT_EQ(ErrorOf("", {"comms.range"}),
+            "scenarios/x.yaml:<--set>: --set comms.range: expected key.path=value");
+  EXPECT_EQ(ErrorOf("seed: 3", {"seed.value=1"}),
+            "scenarios/x.yaml:<--set>: seed.value: seed is not a section (got 3)");
+  EXPECT_EQ(ErrorOf("", {"region.size=[1, 2"}).rfind("scenarios/x.yaml:<--set>: region.size: "
+                                                     "cannot read value '[1, 2'",
+                                                     0),
+            0u);
+  EXPECT_EQ(ErrorOf("", {"vehicles.placement.box.min=[0, 0, 0]"}),
+            "scenarios/x.yaml:<--set>: vehicles.placement.box.max: missing");
+  // a key of the file still points at its own line when a --set changed a sibling
+  EXPECT_EQ(ErrorOf("comms:\n  loss: 2\n", {"comms.range=5"}),
+            "scenarios/x.yaml:2: comms.loss: must be in [0, 1] (got 2)");
+}
+
+TEST(LoaderParams, EveryKindIsValidatedAgainstTheSchema) {
+  const std::string head = "vehicles: {count: 4}\nalgorithm:\n  name: probe\n";
+  EXPECT_EQ(ProbeErrorOf(head + "  steps: 2.5\n"),
+            "probe.yaml:4: algorithm.steps: expected a whole number (got 2.5)");
+  EXPECT_EQ(ProbeErrorOf(head + "  steps: 11\n"),
+            "probe.yaml:4: algorithm.steps: must be in [1, 10] (got 11)");
+  EXPECT_EQ(ProbeErrorOf(head + "  gain: 0\n"),
+            "probe.yaml:4: algorithm.gain: must be in (0, 100] (got 0)");
+  EXPECT_EQ(ProbeErrorOf(head + "  flag: 1\n"),
+            "probe.yaml:4: algorithm.flag: expected true or false (got 1)");
+  EXPECT_EQ(ProbeErrorOf(head + "  grid: cubic\n"),
+            "probe.yaml:4: algorithm.grid: must be cube, truncated_octahedron or hexagonal_prism "
+            "(got cubic) (did you mean 'cube'?)");
+  EXPECT_EQ(ProbeErrorOf(head + "  weights: [0.5, x]\n"),
+            "probe.yaml:4: algorithm.weights[1]: expected a number (got x)");
+  EXPECT_EQ(ProbeErrorOf(head + "  weights: [0.5, 2]\n"),
+            "probe.yaml:4: algorithm.weights[1]: must be in [0, 1] (got 2)");
+  EXPECT_EQ(ProbeErrorOf(head + "  weights: 0.5\n"),
+            "probe.yaml:4: algorithm.weights: expected a list of numbers (got 0.5)");
+}
+
+TEST(LoaderParams, ContextErrorsFromTheFactoryMapToTheKeyLine) {
+  const std::string head = "vehicles: {count: 4}\nalgorithm:\n  name: probe\n";
+  EXPECT_EQ(ProbeErrorOf(head + "  flag: true\n  gain: 7\n"),
+            "probe.yaml:5: algorithm.gain: too high for this run");
+  // a default that is wrong in context points at the algorithm section
+  EXPECT_EQ(ProbeErrorOf("vehicles: {count: 2}\nalgorithm:\n  name: probe\n"),
+            "probe.yaml:2: algorithm.steps: exceeds the vehicle count");
+  EXPECT_EQ(ProbeErrorOf(head, {"algorithm.gain=9"}),
+            "probe.yaml:<--set>: algorithm.gain: too high for this run");
+}
+
+TEST(LoaderParams, DefaultsFillAndValuesKeepTheirKinds) {
+  const std::vector<AlgorithmInfo> algorithms = FakeAlgorithms();
+  const Scenario s = LoadScenarioString(
+      "vehicles: {count: 5}\nalgorithm: {name: probe, steps: 4, weights: [0.25, 1]}", "p.yaml",
+      {}, algorithms);
+  EXPECT_EQ(s.algorithm.params.Int("steps"), 4);
+  EXPECT_EQ(s.algorithm.params.List("weights"), (std::vector<double>{0.25, 1}));
+  EXPECT_DOUBLE_EQ(s.algorithm.params.Number("gain"), 1.0);
+  EXPECT_EQ(s.algorithm.params.Choice("grid"), "cube");
+  EXPECT_FALSE(s.algorithm.params.Bool("flag"));
+}
+
+TEST(LoaderWarnings, GoToTheSinkWithTheFileName) {
+  Warnings warnings;
+  LoadScenarioString("comms: {loss: 1, range: 200}", "w.yaml", {}, &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("w.yaml: warning: comms.loss:", 0), 0u) << warnings[0];
+
+  warnings.clear();
+  LoadScenarioString("targets: {static: {layout: clustered, count: 2, clusters: 3}}", "w.yaml", {},
+                     &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "w.yaml: warning: targets.static.clusters: more clusters (3) than targets (2)");
+}
+
+TEST(LoaderFile, MissingFileAndTheShippedScenario) {
+  try {
+    LoadScenarioFile("no/such/file.yaml", {});
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()), "no/such/file.yaml: cannot open the file");
+  }
+  EXPECT_THROW(LoadScenarioFile("/tmp", {}), LoadError);
+  const char* root = std::getenv("SWARM3D_SOURCE_DIR");
+  ASSERT_NE(root, nullptr);
+  Warnings warnings;
+  const Scenario s =
+      LoadScenarioFile(std::string(root) + "/scenarios/rendezvous.yaml", {}, &warnings);
+  EXPECT_EQ(s.name, "rendezvous");
+  EXPECT_EQ(s.algorithm.name, "rendezvous");
+  EXPECT_EQ(s.source_path, std::string(root) + "/scenarios/rendezvous.yaml");
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+}
+
+}  // namespace
+}  // namespace swarm3d::scenarios
