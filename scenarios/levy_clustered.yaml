@@ -1,5 +1,5 @@
 # Grid-based Lévy flight (thesis ch. 4) for clustered targets: 4 quadrotors, 3 targets scattered
-# (sd 5 m) about one cluster centre. The thesis's shown run found them in 15 steps; its figures
+# (sd 15 m) about one cluster centre. The thesis's shown run found them in 15 steps; its figures
 # vary 3/5/7 vehicles (--set vehicles.count=N) and 4/6/8 targets (--set targets.static.count=N),
 # and --set algorithm.method=levy|grid_normal|neighbouring gives the other three searches.
 # Run it:  swarm3d run scenarios/levy_clustered.yaml --frames
@@ -28,7 +28,8 @@ targets:
     count: 3
     layout: clustered
     clusters: 1
-    spread: 5            # m, sd about the cluster centre
+    spread: 15           # m, sd about the cluster centre: wider than R_s, so each target
+                         # needs its own sighting (at 5 m one sighting finds the whole cluster)
 
 algorithm:
   name: levy_search

@@ -53,10 +53,15 @@ struct Experiment {
   std::string plot;  ///< "" | "vs_vehicles" | "vs_targets"
 };
 
+// numbers for tables: whole numbers from 100 up, three significant digits below
 std::string Fmt(double x, int digits = 3) {
   if (std::isnan(x)) return "n/a";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  if (std::fabs(x) >= 100.0 && digits <= 3) {
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  }
   return buf;
 }
 
@@ -244,42 +249,69 @@ std::vector<Experiment> Experiments() {
     x.remark = [](const std::vector<RowResult>& rows) { return RatioRemark(rows) + RankingRemark(rows); };
     e.push_back(x);
   }
+  const std::pair<const char*, const char*> kMethods[] = {
+      {"grid_levy", "grid Lévy"}, {"levy", "Lévy"}, {"grid_normal", "grid normal"},
+      {"neighbouring", "neighbouring"}};
+  // per vehicle count (or target count), is grid Lévy the fastest of the four methods?
+  auto clustered_remark = [](const std::vector<RowResult>& rows) {
+    std::map<double, std::vector<const RowResult*>> by_x;
+    for (const auto& r : rows) by_x[r.row.x].push_back(&r);
+    int wins = 0;
+    std::string text;
+    for (const auto& [x, group] : by_x) {
+      const RowResult* best = nullptr;
+      for (const RowResult* r : group) {
+        if (r->rounds.n > 0 && (best == nullptr || r->rounds.mean < best->rounds.mean)) best = r;
+      }
+      if (best == nullptr) continue;
+      if (best->row.series == "grid Lévy") ++wins;
+      text += Fmt(x) + ": " + best->row.series + "; ";
+    }
+    return "Fastest method by rounds at each point — " + text + "grid Lévy fastest at " +
+           std::to_string(wins) + " of " + std::to_string(by_x.size()) +
+           " points (the thesis: grid Lévy fastest at every point). ";
+  };
   {
     Experiment x;
-    x.id = "clustered";
-    x.title = "Grid Lévy search on clustered targets (ch. 4)";
-    x.claim = "Clustered targets searched by 3, 5 and 7 sensors for 4, 6 and 8 targets: more sensors "
-              "search faster; more targets take longer.";
+    x.id = "clustered_vehicles";
+    x.title = "Four methods on 4 clustered targets with 3, 5 and 7 vehicles (ch. 4, Fig. comp10)";
+    x.claim = "Grid-based Lévy flight finds four clustered targets faster than the other three "
+              "methods with 3, 5 and 7 sensors (10 trials each; figures only, no table).";
     x.rounds_key = "rounds_to_stop";
     x.seconds_key = "seconds_to_stop";
     x.extra_key = "stop_correct";
     x.extra_header = "stop correct";
-    for (int n : {3, 5, 7}) {
-      for (int t : {4, 6, 8}) {
-        x.rows.push_back({std::to_string(n) + " vehicles, " + std::to_string(t) + " targets",
-                          "levy_clustered.yaml",
-                          {"vehicles.count=" + std::to_string(n), "targets.static.count=" + std::to_string(t)},
-                          kNaN, "", double(t), std::to_string(n) + " vehicles"});
+    for (const auto& [method, label] : kMethods) {
+      for (int n : {3, 5, 7}) {
+        x.rows.push_back({std::string(label) + ", " + std::to_string(n) + " vehicles", "levy_clustered.yaml",
+                          {"algorithm.method=" + std::string(method), "vehicles.count=" + std::to_string(n),
+                           "targets.static.count=4"},
+                          kNaN, std::string(method) == "grid_levy" ? "fastest" : "", double(n), label});
       }
     }
-    x.remark = [](const std::vector<RowResult>& rows) {
-      // rows are vehicle-major: compare along each axis
-      int faster = 0, slower = 0, pairs = 0;
-      for (int t = 0; t < 3; ++t) {
-        for (int n = 1; n < 3; ++n) {
-          ++pairs;
-          if (rows[n * 3 + t].rounds.mean < rows[(n - 1) * 3 + t].rounds.mean) ++faster;
-        }
+    x.remark = clustered_remark;
+    x.plot = "vs_vehicles";
+    e.push_back(x);
+  }
+  {
+    Experiment x;
+    x.id = "clustered_targets";
+    x.title = "Four methods on 4, 6 and 8 clustered targets with 3 vehicles (ch. 4, Fig. comp11)";
+    x.claim = "With three sensors, grid-based Lévy flight finds 4, 6 and 8 clustered targets in the "
+              "least time of the four methods.";
+    x.rounds_key = "rounds_to_stop";
+    x.seconds_key = "seconds_to_stop";
+    x.extra_key = "stop_correct";
+    x.extra_header = "stop correct";
+    for (const auto& [method, label] : kMethods) {
+      for (int t : {4, 6, 8}) {
+        x.rows.push_back({std::string(label) + ", " + std::to_string(t) + " targets", "levy_clustered.yaml",
+                          {"algorithm.method=" + std::string(method), "vehicles.count=3",
+                           "targets.static.count=" + std::to_string(t)},
+                          kNaN, std::string(method) == "grid_levy" ? "fastest" : "", double(t), label});
       }
-      for (int n = 0; n < 3; ++n) {
-        for (int t = 1; t < 3; ++t) {
-          if (rows[n * 3 + t].rounds.mean > rows[n * 3 + t - 1].rounds.mean) ++slower;
-        }
-      }
-      return "More vehicles were faster in " + std::to_string(faster) + " of " + std::to_string(pairs) +
-             " comparisons; more targets took longer in " + std::to_string(slower) + " of " +
-             std::to_string(pairs) + ". ";
-    };
+    }
+    x.remark = clustered_remark;
     x.plot = "vs_targets";
     e.push_back(x);
   }
