@@ -1,10 +1,12 @@
-// Milliseconds per 1280×720 frame for 100, 1 000 and 10 000 vehicles: drawing (scene + GL
-// finish + readback), the text overlay, and PNG encoding measured apart. llvmpipe renders on
+// Milliseconds per 1280×720 frame for 100, 1 000 and 10 000 vehicles and for the coverage
+// demo's scene: drawing (scene + GL finish + readback), the text overlay, and PNG encoding
+// measured apart. llvmpipe renders on
 // its own threads, so each case also reports cpu_ms: the process's CPU time (all threads) per
 // frame, which a busy machine distorts less than the wall time.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <vector>
@@ -24,8 +26,8 @@ constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
 constexpr int kTrailPoints = 20;
 
-// n vehicles uniform in a 100 m cube, linked when within 6 m, with trails and a grid of 512
-// vertices, half occupied
+// n vehicles uniform in a cube of side region_m, linked when within comm_m, with trails and a
+// grid of 512 vertices, half occupied
 struct Scene {
   engine::Snapshot snapshot;
   controllers::Overlay overlay;
@@ -33,29 +35,32 @@ struct Scene {
   scenarios::RenderSpec spec;
 };
 
-Scene MakeScene(int n) {
+Scene MakeScene(int n, double region_m = 100, double sensing_m = 8, double comm_m = 6) {
   Scene scene;
   engine::Snapshot& s = scene.snapshot;
-  s.region = {{0, 0, 0}, {100, 100, 100}};
-  s.sensing_range_m = 8;
+  s.region = {{0, 0, 0}, {region_m, region_m, region_m}};
+  s.sensing_range_m = sensing_m;
   engine::Rng rng(7);
+  const double margin_m = 0.05 * region_m;
   for (int i = 0; i < n; ++i) {
     engine::VehicleState v;
     v.id.value = static_cast<uint32_t>(i);
-    v.pose.position_m = {rng.Uniform(5, 95), rng.Uniform(5, 95), rng.Uniform(5, 95)};
+    v.pose.position_m = {rng.Uniform(margin_m, region_m - margin_m),
+                         rng.Uniform(margin_m, region_m - margin_m),
+                         rng.Uniform(margin_m, region_m - margin_m)};
     v.pose.yaw_rad = rng.Uniform(-3.1, 3.1);
     s.vehicles.push_back(v);
   }
   // links: pairs within the comm range, found through a grid of cells one range wide
-  s.comm_range_m = 6;
-  constexpr int kCells = 17;
-  std::vector<std::vector<uint32_t>> cells(kCells * kCells * kCells);
+  s.comm_range_m = comm_m;
+  const int cells_per_side = static_cast<int>(std::ceil(region_m / comm_m)) + 1;
+  std::vector<std::vector<uint32_t>> cells(static_cast<size_t>(cells_per_side * cells_per_side * cells_per_side));
   auto cell_of = [&](const engine::Vec3& p, int d) {
-    return std::clamp(static_cast<int>(p[d] / s.comm_range_m), 0, kCells - 1);
+    return std::clamp(static_cast<int>(p[d] / s.comm_range_m), 0, cells_per_side - 1);
   };
   for (const auto& v : s.vehicles) {
     const engine::Vec3& p = v.pose.position_m;
-    cells[static_cast<size_t>((cell_of(p, 0) * kCells + cell_of(p, 1)) * kCells + cell_of(p, 2))]
+    cells[static_cast<size_t>((cell_of(p, 0) * cells_per_side + cell_of(p, 1)) * cells_per_side + cell_of(p, 2))]
         .push_back(v.id.value);
   }
   for (const auto& v : s.vehicles) {
@@ -64,8 +69,8 @@ Scene MakeScene(int n) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
           const int cx = cell_of(p, 0) + dx, cy = cell_of(p, 1) + dy, cz = cell_of(p, 2) + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= kCells || cy >= kCells || cz >= kCells) continue;
-          for (uint32_t j : cells[static_cast<size_t>((cx * kCells + cy) * kCells + cz)]) {
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= cells_per_side || cy >= cells_per_side || cz >= cells_per_side) continue;
+          for (uint32_t j : cells[static_cast<size_t>((cx * cells_per_side + cy) * cells_per_side + cz)]) {
             if (j > v.id.value &&
                 engine::Distance(p, s.vehicles[j].pose.position_m) < s.comm_range_m) {
               s.links.emplace_back(v.id.value, j);
@@ -79,15 +84,16 @@ Scene MakeScene(int n) {
   for (int i = 0; i < 10; ++i) {
     engine::TargetState t;
     t.id.value = static_cast<uint32_t>(i);
-    t.position_m = {rng.Uniform(0, 100), rng.Uniform(0, 100), rng.Uniform(0, 100)};
+    t.position_m = {rng.Uniform(0, region_m), rng.Uniform(0, region_m), rng.Uniform(0, region_m)};
     t.found = i % 2 == 0;
     s.targets.push_back(t);
   }
   for (int x = 0; x < 8; ++x) {
     for (int y = 0; y < 8; ++y) {
       for (int z = 0; z < 8; ++z) {
+        const double step_m = region_m / 8;
         scene.overlay.points.push_back(
-            {{6.25 + 12.5 * x, 6.25 + 12.5 * y, 6.25 + 12.5 * z},
+            {{step_m * (x + 0.5), step_m * (y + 0.5), step_m * (z + 0.5)},
              (x + y + z) % 2 == 0 ? controllers::OverlayPoint::Style::kOccupied
                                   : controllers::OverlayPoint::Style::kVacant});
       }
@@ -170,6 +176,24 @@ void BM_DrawVehiclesOnly(benchmark::State& state) {
   ReportCpu(state, start_ms);
 }
 BENCHMARK(BM_DrawVehiclesOnly)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// the coverage demo's frame: 120 meshes in a 66 m cube, 10 m sensing spheres and 40 m links
+// (thousands of long links); the argument turns off one layer (0 none, 1 sensing, 2 links,
+// 3 trails) to show what each costs
+void BM_DrawCoverageScene(benchmark::State& state) {
+  Scene scene = MakeScene(120, 66, 10, 40);
+  if (state.range(0) == 1) scene.spec.show_sensing = false;
+  if (state.range(0) == 2) scene.spec.show_links = false;
+  if (state.range(0) == 3) scene.spec.show_trails = false;
+  const double start_ms = ProcessCpuMs();
+  for (auto _ : state) {
+    render::Image image = RenderFrame(scene);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  ReportCpu(state, start_ms);
+  state.counters["links"] = static_cast<double>(scene.snapshot.links.size());
+}
+BENCHMARK(BM_DrawCoverageScene)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 void BM_Hud(benchmark::State& state) {
   const Scene scene = MakeScene(100);

@@ -62,6 +62,24 @@ struct FrameRecorder::Impl {
   PngWriterQueue writer{4};
   int frames = 0;
   bool finished = false;
+  // the frame drawn last, still rasterizing on llvmpipe's threads, and its text
+  bool pending = false;
+  std::vector<std::string> pending_lines;
+  std::vector<LegendEntry> pending_legend;
+
+  /// Reads back the pending frame, draws its text and queues it for the writer thread.
+  void QueuePending() {
+    if (!pending) return;
+    pending = false;
+    Image image = writer.TakeSpare();
+    image.width = context.Width();
+    image.height = context.Height();
+    context.ReadRgb(image.rgb);
+    DrawHud(image, title_font, body_font, scenario_name, pending_lines, pending_legend);
+    // encoding happens on the writer thread
+    ++frames;
+    writer.Push((frames_dir / FrameFileName(frames)).string(), std::move(image));
+  }
 };
 
 FrameRecorder::FrameRecorder(const scenarios::RenderSpec& spec, const std::string& frames_dir,
@@ -82,27 +100,23 @@ void FrameRecorder::Capture(const engine::Snapshot& snapshot,
                             const controllers::Overlay& overlay) {
   Impl& s = *impl_;
   if (s.finished) throw std::logic_error("render: FrameRecorder::Capture after Finish");
+  // the previous frame rasterized while the simulation ran; collect it before drawing over it
+  s.QueuePending();
   s.trails.Record(snapshot, s.spec.trail_length);
 
-  // draw, read back, then the text on top
+  // draw and hand the frame to llvmpipe's threads; it is read back at the next call
   const Camera camera = FrameCamera(s.spec, snapshot);
   s.renderer.Draw(snapshot, overlay, camera, s.spec, &s.trails);
-  Image image;
-  image.width = s.context.Width();
-  image.height = s.context.Height();
-  s.context.ReadRgb(image.rgb);
-  std::vector<std::string> lines = {InfoLine(snapshot)};
-  if (!overlay.headline.empty()) lines.push_back(overlay.headline);
-  DrawHud(image, s.title_font, s.body_font, s.scenario_name, lines,
-          Legend(snapshot, overlay, s.spec));
-
-  // encoding happens on the writer thread
-  ++s.frames;
-  s.writer.Push((s.frames_dir / FrameFileName(s.frames)).string(), std::move(image));
+  s.context.Gl().Flush();
+  s.pending_lines.assign(1, InfoLine(snapshot));
+  if (!overlay.headline.empty()) s.pending_lines.push_back(overlay.headline);
+  s.pending_legend = Legend(snapshot, overlay, s.spec);
+  s.pending = true;
 }
 
 int FrameRecorder::Finish() {
   impl_->finished = true;
+  impl_->QueuePending();
   return impl_->writer.Finish();
 }
 

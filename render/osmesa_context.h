@@ -26,6 +26,7 @@ namespace swarm3d::render {
   X(PFNGLDEPTHFUNCPROC, DepthFunc, glDepthFunc)                                    \
   X(PFNGLLINEWIDTHPROC, LineWidth, glLineWidth)                                    \
   X(PFNGLFINISHPROC, Finish, glFinish)                                             \
+  X(PFNGLFLUSHPROC, Flush, glFlush)                                                \
   X(PFNGLDRAWARRAYSPROC, DrawArrays, glDrawArrays)                                 \
   X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced, glDrawArraysInstanced)      \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays, glGenVertexArrays)                  \

@@ -46,6 +46,9 @@ class PngWriterQueue {
   void Push(std::string path, Image image);
   /// Waits until every queued image is written; throws the first write error. Returns files written.
   int Finish();
+  /// An image already written, to reuse its pixel buffer (saves a fresh allocation and its page
+  /// faults per frame); an empty image when none is spare.
+  Image TakeSpare();
 
  private:
   struct Job {
@@ -59,6 +62,7 @@ class PngWriterQueue {
   std::condition_variable has_job_;
   std::condition_variable has_room_;
   std::deque<Job> jobs_;
+  std::vector<Image> spares_;  // written images, at most capacity_
   bool busy_ = false;
   bool closing_ = false;
   int written_ = 0;

@@ -466,7 +466,8 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const controllers::Ov
 
   // region: a faint floor grid and the box edges
   const engine::Box& box = snapshot.region;
-  std::vector<float> lines;
+  std::vector<float>& lines = lines_;
+  lines.clear();
   constexpr int kFloorDivisions = 10;
   for (int i = 1; i < kFloorDivisions; ++i) {
     const double f = static_cast<double>(i) / kFloorDivisions;
@@ -502,7 +503,8 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const controllers::Ov
     gl_.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     gl_.Disable(GL_BLEND);
   }
-  std::vector<float> discs;
+  std::vector<float>& discs = discs_;
+  discs.clear();
   if (spec.show_grid) {
     for (const auto& p : overlay.points) {
       switch (p.style) {
@@ -522,14 +524,16 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const controllers::Ov
     }
   }
   DrawSpheres(discs, kDisc);
-  std::vector<float> solids;
+  std::vector<float>& solids = solids_;
+  solids.clear();
   for (const auto& t : snapshot.targets) {
     if (!t.inside) continue;
     AddSphere(solids, t.position_m, 0.9 * marker_m,
               t.found ? palette::kTargetFound : palette::kTargetHidden, 1.0f);
   }
   const bool meshes = snapshot.vehicles.size() <= kMaxMeshVehicles;
-  std::vector<float> mesh_instances;
+  std::vector<float>& mesh_instances = mesh_instances_;
+  mesh_instances.clear();
   for (const auto& v : snapshot.vehicles) {
     const Rgb colour = v.alive ? palette::kVehicle : palette::kFailed;
     if (!meshes) {
@@ -549,7 +553,8 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const controllers::Ov
   // translucent passes: trails, links, then sensing spheres, without depth writes
   gl_.Enable(GL_BLEND);
   gl_.DepthMask(GL_FALSE);
-  std::vector<float> faded;
+  std::vector<float>& faded = faded_;
+  faded.clear();
   const bool detail = snapshot.vehicles.size() <= kMaxDetailVehicles;
   if (spec.show_trails && trails != nullptr && detail) {
     auto add_trail = [&faded](const std::deque<Vec3>& trail, Rgb colour) {
@@ -571,7 +576,7 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const controllers::Ov
                 snapshot.targets[i].found ? palette::kTargetFound : palette::kTargetHidden);
     }
   }
-  if (spec.show_links) {
+  if (spec.show_links && snapshot.links.size() <= kMaxLinks) {
     // dense graphs fade so they do not veil the swarm
     const double links = std::max<double>(1.0, static_cast<double>(snapshot.links.size()));
     const auto link_alpha = static_cast<float>(0.30 * std::min(1.0, std::sqrt(150.0 / links)));
@@ -587,7 +592,8 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const controllers::Ov
     // many overlapping shells thin out, so the middle of a swarm does not turn into fog
     const auto shell_alpha = static_cast<float>(
         0.16 * std::min(1.0, std::sqrt(40.0 / std::max<double>(1.0, snapshot.vehicles.size()))));
-    std::vector<float> shells;
+    std::vector<float>& shells = shells_;
+    shells.clear();
     for (const auto& v : snapshot.vehicles) {
       if (v.alive) {
         AddSphere(shells, v.pose.position_m, snapshot.sensing_range_m, palette::kSensing,

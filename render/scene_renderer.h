@@ -56,6 +56,9 @@ class SceneRenderer {
   /// Sensing spheres and trails are drawn only up to this many vehicles (beyond, they fog the
   /// frame and cost more than the vehicles).
   static constexpr size_t kMaxDetailVehicles = 1000;
+  /// Communication links are drawn only up to this many: beyond, each line fades below 3 %
+  /// opacity and the layer costs several times the swarm itself.
+  static constexpr size_t kMaxLinks = 20000;
 
   /// Compiles the shaders and loads the UAV and AUV meshes from the assets folder; throws
   /// std::runtime_error naming a missing asset or a GL failure.
@@ -87,6 +90,8 @@ class SceneRenderer {
   int auv_vertices_ = 0;
   std::unique_ptr<Programs> programs_;
   std::unique_ptr<Buffers> buffers_;
+  // per-frame vertex and instance streams, kept so frames reuse their capacity
+  std::vector<float> lines_, discs_, solids_, mesh_instances_, faded_, shells_;
 };
 
 /// World size of a vehicle marker (half its drawn length) for this snapshot, in metres: a

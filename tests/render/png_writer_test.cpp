@@ -56,6 +56,17 @@ TEST(PngWriterTest, QueueWritesEveryImageInOrder) {
   }
 }
 
+TEST(PngWriterTest, WrittenImagesComeBackAsSpareBuffers) {
+  const auto dir = TempDir("spare");
+  PngWriterQueue queue(2);
+  EXPECT_TRUE(queue.TakeSpare().rgb.empty());
+  for (int i = 1; i <= 3; ++i) queue.Push((dir / FrameFileName(i)).string(), Pattern(16, 8, i));
+  EXPECT_EQ(queue.Finish(), 3);
+  // at most capacity spares are kept, each the size of a written image
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(queue.TakeSpare().rgb.size(), 16u * 8u * 3u) << k;
+  EXPECT_TRUE(queue.TakeSpare().rgb.empty());
+}
+
 TEST(PngWriterTest, WriteErrorsNameTheFileAndSurfaceAtFinish) {
   const std::string bad = "/nonexistent_swarm3d_dir/frame_000001.png";
   EXPECT_THROW(

@@ -170,6 +170,25 @@ TEST_F(SceneRendererTest, GridVerticesDrawnInTwoColoursOnlyWhenShown) {
   EXPECT_TRUE(IsBackground(At(hidden, xo, yo)));
 }
 
+TEST_F(SceneRendererTest, LinksDrawnUpToTheirCap) {
+  // a second vehicle and the link between them, repeated: its midpoint is lit while the links
+  // fit under the cap, and left dark beyond it
+  engine::VehicleState other;
+  other.pose.position_m = {8.0, 7.0, 8.0};
+  snapshot_.vehicles.push_back(other);
+  int x = 0, y = 0;
+  Project({5.5, 6.5, 8.0}, x, y);
+  // the link colour, saturated by the overlap (the faint floor grid stays far darker)
+  auto lit = [](Rgb8 c) { return c.b > 150 && c.b > c.r; };
+  snapshot_.links.assign(SceneRenderer::kMaxLinks, {0, 1});
+  EXPECT_TRUE(Near(Render(), x, y, lit));
+  spec_.show_links = false;
+  EXPECT_FALSE(Near(Render(), x, y, lit));
+  spec_.show_links = true;
+  snapshot_.links.push_back({0, 1});
+  EXPECT_FALSE(Near(Render(), x, y, lit));
+}
+
 TEST_F(SceneRendererTest, ThousandsOfVehiclesUseImpostorsAtTheSamePlaces) {
   // the extra vehicles sit far below the probed one, on the floor
   for (size_t i = 0; i < SceneRenderer::kMaxMeshVehicles; ++i) {
