@@ -12,20 +12,6 @@ constexpr uint32_t kExcluded = std::numeric_limits<uint32_t>::max();
 bool Included(std::span<const uint8_t> include, size_t i) {
   return include.empty() || include[i] != 0;
 }
-
-// insertion sort for the short neighbour lists, std::sort for long ones
-void SortSmall(std::vector<uint32_t>::iterator first, std::vector<uint32_t>::iterator last) {
-  if (last - first > 48) {
-    std::sort(first, last);
-    return;
-  }
-  for (auto it = first; it != last; ++it) {
-    const uint32_t v = *it;
-    auto hole = it;
-    for (; hole != first && *(hole - 1) > v; --hole) *hole = *(hole - 1);
-    *hole = v;
-  }
-}
 }  // namespace
 
 void UniformGrid::Build(std::span<const Vec3> points, std::span<const uint8_t> include,
@@ -101,7 +87,8 @@ void CommGraph::Build(std::span<const Vec3> positions, std::span<const uint8_t> 
 }
 
 void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t> include,
-                       double range_m, double skin_m) {
+                       double range_m, double skin_m,
+                       std::vector<std::pair<uint32_t, uint32_t>>* links) {
   const size_t n = positions.size();
   // the candidates stay valid while no included point has moved skin/2 since they were built
   // and no point has joined: then every pair within R now was within R + skin then
@@ -118,27 +105,72 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
     for (size_t i = 0; i < n; ++i) built_include_[i] = Included(include, i) ? 1 : 0;
     built_range_m_ = range_m;
     built_skin_m_ = skin_m;
+    // the candidate lists again, in cell order and naming cell slots, so the filter below
+    // reads them in sequence and the neighbours' positions close together
+    const std::span<const uint32_t> order = grid_.cell_order();
+    slot_index_.assign(order.begin(), order.end());
+    point_slot_.assign(n, kExcluded);
+    for (uint32_t k = 0; k < slot_index_.size(); ++k) point_slot_[slot_index_[k]] = k;
+    slot_offsets_.resize(slot_index_.size() + 1);
+    slot_candidates_.resize(candidates_.size());
+    uint32_t c = 0;
+    for (size_t k = 0; k < slot_index_.size(); ++k) {
+      slot_offsets_[k] = c;
+      const uint32_t i = slot_index_[k];
+      for (uint32_t d = candidate_offsets_[i]; d < candidate_offsets_[i + 1]; ++d) {
+        slot_candidates_[c++] = point_slot_[candidates_[d]];
+      }
+    }
+    slot_offsets_[slot_index_.size()] = c;
   }
 
-  // exact graph: the candidates (sorted) filtered by the current distances and inclusion
+  // gather the current positions and inclusion into cell order: one random read per point
+  const size_t slots = slot_index_.size();
+  slot_position_.resize(slots);
+  slot_include_.resize(slots);
+  for (size_t k = 0; k < slots; ++k) {
+    slot_position_[k] = positions[slot_index_[k]];
+    slot_include_[k] = Included(include, slot_index_[k]) ? 1 : 0;
+  }
+
+  // exact graph: each point's candidates (sorted by index) filtered by the current distances
+  // and inclusion, swept in cell order; the kept ones are packed at the front of each list
   const double r2 = range_m * range_m;
+  kept_.resize(slot_candidates_.size());
+  kept_count_.assign(slots, 0);
+  for (size_t k = 0; k < slots; ++k) {
+    if (!slot_include_[k]) continue;
+    const Vec3 p = slot_position_[k];
+    const uint32_t base = slot_offsets_[k];
+    uint32_t kept = 0;
+    for (uint32_t c = base; c < slot_offsets_[k + 1]; ++c) {
+      const uint32_t s = slot_candidates_[c];
+      kept_[base + kept] = slot_index_[s];
+      kept += (slot_include_[s] && SquaredNorm(slot_position_[s] - p) <= r2) ? 1 : 0;
+    }
+    kept_count_[k] = kept;
+  }
+
+  // CSR in index order; the j > i of each sorted list are its links
   offsets_.resize(n + 1);
   offsets_[0] = 0;
-  adjacency_.resize(candidates_.size());
-  uint32_t* out = adjacency_.data();
-  size_t m = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (Included(include, i)) {
-      const Vec3 p = positions[i];
-      for (uint32_t c = candidate_offsets_[i]; c < candidate_offsets_[i + 1]; ++c) {
-        const uint32_t j = candidates_[c];
-        out[m] = j;
-        m += (Included(include, j) && SquaredNorm(positions[j] - p) <= r2) ? 1 : 0;
+  adjacency_.resize(kept_.size());
+  if (links != nullptr) links->resize(kept_.size() / 2);
+  size_t m = 0, e = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint32_t k = point_slot_[i];
+    if (k != kExcluded) {
+      const uint32_t* list = kept_.data() + slot_offsets_[k];
+      for (uint32_t t = 0; t < kept_count_[k]; ++t) {
+        const uint32_t j = list[t];
+        adjacency_[m++] = j;
+        if (links != nullptr && j > i) (*links)[e++] = {i, j};
       }
     }
     offsets_[i + 1] = static_cast<uint32_t>(m);
   }
   adjacency_.resize(m);
+  if (links != nullptr) links->resize(e);
 }
 
 void CommGraph::BuildLists(std::span<const Vec3> positions, std::span<const uint8_t> include,
@@ -146,34 +178,41 @@ void CommGraph::BuildLists(std::span<const Vec3> positions, std::span<const uint
                            std::vector<uint32_t>& adjacency) {
   grid_.Build(positions, include, range_m);
   const size_t n = positions.size();
-  scratch_start_.resize(n + 1);
-  offsets.assign(n + 1, 0);
-
-  // query in cell order (cache friendly), each list sorted by index; scratch_ is a buffer
-  // whose first `used` entries are filled
   const std::span<const uint32_t> order = grid_.cell_order();
-  const std::span<const Vec3> ordered = grid_.cell_positions();
+
+  // each pair once, in cell order (cache friendly): the later points of each slot's half shell
+  scratch_start_.resize(order.size() + 1);
   size_t used = 0;
   for (size_t k = 0; k < order.size(); ++k) {
-    const uint32_t i = order[k];
-    const size_t begin = used;
-    used = grid_.AppendWithin(ordered[k], range_m, scratch_, used);
-    // the list holds i itself (distance 0): sort, then drop it
-    const auto first = scratch_.begin() + static_cast<std::ptrdiff_t>(begin);
-    const auto last = scratch_.begin() + static_cast<std::ptrdiff_t>(used);
-    SortSmall(first, last);
-    std::copy(std::lower_bound(first, last, i) + 1, last, std::lower_bound(first, last, i));
-    --used;
-    scratch_start_[i] = static_cast<uint32_t>(begin);
-    offsets[i + 1] = static_cast<uint32_t>(used - begin);
+    scratch_start_[k] = static_cast<uint32_t>(used);
+    used = grid_.AppendLaterWithin(k, range_m, scratch_, used);
   }
+  scratch_start_[order.size()] = static_cast<uint32_t>(used);
 
-  // CSR in index order: prefix sums of the degrees, then copy each list
+  // degrees, then their prefix sums as the CSR offsets
+  offsets.assign(n + 1, 0);
+  for (size_t k = 0; k < order.size(); ++k) {
+    offsets[order[k] + 1] += scratch_start_[k + 1] - scratch_start_[k];
+    for (uint32_t s = scratch_start_[k]; s < scratch_start_[k + 1]; ++s) ++offsets[scratch_[s] + 1];
+  }
   for (size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+
+  // both directions of every pair into unsorted lists; then the transpose of those lists,
+  // filled in ascending sender order, holds every list sorted (the graph is symmetric)
+  unsorted_.resize(offsets[n]);
+  cursor_.assign(offsets.begin(), offsets.end() - 1);
+  for (size_t k = 0; k < order.size(); ++k) {
+    const uint32_t i = order[k];
+    for (uint32_t s = scratch_start_[k]; s < scratch_start_[k + 1]; ++s) {
+      const uint32_t j = scratch_[s];
+      unsorted_[cursor_[i]++] = j;
+      unsorted_[cursor_[j]++] = i;
+    }
+  }
   adjacency.resize(offsets[n]);
-  for (size_t i = 0; i < n; ++i) {
-    const uint32_t degree = offsets[i + 1] - offsets[i];
-    std::copy_n(scratch_.begin() + scratch_start_[i], degree, adjacency.begin() + offsets[i]);
+  std::copy(offsets.begin(), offsets.end() - 1, cursor_.begin());
+  for (uint32_t j = 0; j < n; ++j) {
+    for (uint32_t s = offsets[j]; s < offsets[j + 1]; ++s) adjacency[cursor_[unsorted_[s]]++] = j;
   }
 }
 
@@ -197,11 +236,12 @@ void CommGraph::BuildBruteForce(std::span<const Vec3> positions, std::span<const
 }
 
 void CommGraph::Links(std::vector<std::pair<uint32_t, uint32_t>>& links) const {
-  links.clear();
+  // the j > i part of each sorted list is its tail
+  links.resize(edge_count());
+  auto out = links.begin();
   for (uint32_t i = 0; i < size(); ++i) {
-    for (uint32_t j : Neighbours(i)) {
-      if (j > i) links.emplace_back(i, j);
-    }
+    const std::span<const uint32_t> list = Neighbours(i);
+    for (auto j = std::upper_bound(list.begin(), list.end(), i); j != list.end(); ++j) *out++ = {i, *j};
   }
 }
 

@@ -31,6 +31,12 @@ class UniformGrid {
   size_t AppendWithin(const Vec3& p, double radius_m, std::vector<uint32_t>& buffer,
                       size_t used) const;
 
+  /// Writes the index of every bucketed point after slot k of cell order that is within
+  /// radius_m of the point in slot k into buffer[used, ...), as AppendWithin; over all slots
+  /// this lists every pair of points within radius_m exactly once (a half shell of cells).
+  size_t AppendLaterWithin(size_t k, double radius_m, std::vector<uint32_t>& buffer,
+                           size_t used) const;
+
   /// Number of points bucketed by the last Build.
   size_t size() const { return index_.size(); }
   /// Indices of the bucketed points in cell order (neighbouring points close together).
@@ -39,10 +45,15 @@ class UniformGrid {
   std::span<const Vec3> cell_positions() const { return position_; }
 
  private:
+  static constexpr size_t kAll = ~size_t{0};
   int64_t CellCoord(double v, double origin) const;
-  // calls f(begin, end) for each run of cell order that may hold points within radius_m of p
+  // calls f(begin, end) for each run of cell order that may hold points within radius_m of p;
+  // with later_than = slot k of p, only the runs after k (its own row from k + 1, later rows)
   template <typename F>
-  void ForEachRunWithin(const Vec3& p, double radius_m, F&& f) const;
+  void ForEachRunWithin(const Vec3& p, double radius_m, F&& f, size_t later_than = kAll) const;
+  // appends the points of [begin, end) within r2 of p to buffer[used, ...), branch-free
+  size_t AppendRun(const Vec3& p, double r2, uint32_t begin, uint32_t end,
+                   std::vector<uint32_t>& buffer, size_t used) const;
 
   Vec3 origin_;
   double inv_cell_ = 1.0;
@@ -60,9 +71,10 @@ class CommGraph {
   void Build(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m);
   /// The same graph as Build, from candidate lists (pairs within R + skin_m, built with the
   /// grid) that are reused while no point has moved more than skin_m/2 since they were built:
-  /// a cheap O(N) filter on most calls when the points move little between calls.
+  /// a cheap O(N) filter on most calls when the points move little between calls. When links
+  /// is given, it also receives the edges as Links would write them (in the same pass).
   void Update(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m,
-              double skin_m);
+              double skin_m, std::vector<std::pair<uint32_t, uint32_t>>* links = nullptr);
   /// Builds the same graph by checking every pair, O(N²); for tests and benchmarks.
   void BuildBruteForce(std::span<const Vec3> positions, std::span<const uint8_t> include,
                        double range_m);
@@ -86,19 +98,29 @@ class CommGraph {
   UniformGrid grid_;
   std::vector<uint32_t> offsets_;    // CSR: Neighbours(i) = adjacency_[offsets_[i], offsets_[i+1])
   std::vector<uint32_t> adjacency_;
-  std::vector<uint32_t> scratch_;        // neighbour lists in cell order, before the CSR copy
-  std::vector<uint32_t> scratch_start_;  // where point i's list starts in scratch_
+  std::vector<uint32_t> scratch_;        // each pair once: later neighbours of each cell slot
+  std::vector<uint32_t> scratch_start_;  // where cell slot k's list starts in scratch_
+  std::vector<uint32_t> unsorted_;       // CSR lists in the order the pairs were found
+  std::vector<uint32_t> cursor_;         // fill position of each list
   // Update's candidates: pairs within range + skin at the positions built_at_
   std::vector<uint32_t> candidate_offsets_;
   std::vector<uint32_t> candidates_;
   std::vector<Vec3> built_at_;
   std::vector<uint8_t> built_include_;
+  std::vector<uint32_t> slot_index_;       // point index of each cell slot of the candidates' grid
+  std::vector<uint32_t> point_slot_;       // cell slot of each point (~0 when not in the grid)
+  std::vector<uint32_t> slot_offsets_;     // the candidate lists by cell slot (CSR) ...
+  std::vector<uint32_t> slot_candidates_;  // ... naming cell slots, each list sorted by index
+  std::vector<Vec3> slot_position_;        // current positions in cell order
+  std::vector<uint8_t> slot_include_;      // current inclusion in cell order
+  std::vector<uint32_t> kept_;             // filtered lists (point indices), at slot_offsets_
+  std::vector<uint32_t> kept_count_;       // length of each filtered list
   double built_range_m_ = -1.0;
   double built_skin_m_ = 0.0;
 };
 
 template <typename F>
-void UniformGrid::ForEachRunWithin(const Vec3& p, double radius_m, F&& f) const {
+void UniformGrid::ForEachRunWithin(const Vec3& p, double radius_m, F&& f, size_t later_than) const {
   if (index_.empty()) return;
   const double r2 = radius_m * radius_m;
   const double cell = 1.0 / inv_cell_;
@@ -111,12 +133,20 @@ void UniformGrid::ForEachRunWithin(const Vec3& p, double radius_m, F&& f) const 
     if (lo[a] < 0) lo[a] = 0;
     if (hi[a] >= dims_[a]) hi[a] = dims_[a] - 1;
   }
+  // the row of slot later_than: rows before it are skipped, its own row starts after the slot
+  int64_t own_row = -1;
+  if (later_than != kAll) {
+    own_row = (std::min(CellCoord(p.z, origin_.z), dims_[2] - 1) * dims_[1] +
+               std::min(CellCoord(p.y, origin_.y), dims_[1] - 1)) * dims_[0];
+  }
   // slice the ball row by row: a row of x cells is contiguous in cell order, and only the x
   // cells the ball reaches in that row are scanned
   for (int64_t z = lo[2]; z <= hi[2]; ++z) {
     const double z0 = origin_.z + static_cast<double>(z) * cell;
     const double dz = std::max({0.0, z0 - p.z, p.z - (z0 + cell)});
     for (int64_t y = lo[1]; y <= hi[1]; ++y) {
+      const int64_t row = (z * dims_[1] + y) * dims_[0];
+      if (row < own_row) continue;
       const double y0 = origin_.y + static_cast<double>(y) * cell;
       const double dy = std::max({0.0, y0 - p.y, p.y - (y0 + cell)});
       const double rest2 = r2 - dy * dy - dz * dz;
@@ -125,8 +155,10 @@ void UniformGrid::ForEachRunWithin(const Vec3& p, double radius_m, F&& f) const 
       const int64_t x_lo = std::max(lo[0], CellCoord(p.x - half_x, origin_.x));
       const int64_t x_hi = std::min(hi[0], CellCoord(p.x + half_x, origin_.x));
       if (x_lo > x_hi) continue;
-      const int64_t row = (z * dims_[1] + y) * dims_[0];
-      f(cell_start_[static_cast<size_t>(row + x_lo)], cell_start_[static_cast<size_t>(row + x_hi + 1)]);
+      const uint32_t end = cell_start_[static_cast<size_t>(row + x_hi + 1)];
+      const uint32_t begin = row == own_row ? static_cast<uint32_t>(later_than + 1)
+                                            : cell_start_[static_cast<size_t>(row + x_lo)];
+      if (begin < end) f(begin, end);
     }
   }
 }
@@ -142,18 +174,34 @@ void UniformGrid::ForEachWithin(const Vec3& p, double radius_m, F&& f) const {
   });
 }
 
+inline size_t UniformGrid::AppendRun(const Vec3& p, double r2, uint32_t begin, uint32_t end,
+                                    std::vector<uint32_t>& buffer, size_t used) const {
+  if (buffer.size() < used + (end - begin)) buffer.resize(2 * (used + (end - begin)));
+  // branch-free: write every candidate, keep it only when it is within range
+  uint32_t* dst = buffer.data();
+  for (uint32_t k = begin; k < end; ++k) {
+    dst[used] = index_[k];
+    used += SquaredNorm(position_[k] - p) <= r2 ? 1 : 0;
+  }
+  return used;
+}
+
 inline size_t UniformGrid::AppendWithin(const Vec3& p, double radius_m, std::vector<uint32_t>& buffer,
                                         size_t used) const {
   const double r2 = radius_m * radius_m;
   ForEachRunWithin(p, radius_m, [&](uint32_t begin, uint32_t end) {
-    if (buffer.size() < used + (end - begin)) buffer.resize(2 * (used + (end - begin)));
-    // branch-free: write every candidate, keep it only when it is within range
-    uint32_t* dst = buffer.data();
-    for (uint32_t k = begin; k < end; ++k) {
-      dst[used] = index_[k];
-      used += SquaredNorm(position_[k] - p) <= r2 ? 1 : 0;
-    }
+    used = AppendRun(p, r2, begin, end, buffer, used);
   });
+  return used;
+}
+
+inline size_t UniformGrid::AppendLaterWithin(size_t k, double radius_m, std::vector<uint32_t>& buffer,
+                                             size_t used) const {
+  const double r2 = radius_m * radius_m;
+  const Vec3 p = position_[k];
+  ForEachRunWithin(
+      p, radius_m,
+      [&](uint32_t begin, uint32_t end) { used = AppendRun(p, r2, begin, end, buffer, used); }, k);
   return used;
 }
 

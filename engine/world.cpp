@@ -100,7 +100,7 @@ struct World::Impl {
   std::vector<Command> commands;
   std::vector<std::shared_ptr<const controllers::MessagePayload>> broadcasts;  // last round start
   std::vector<uint64_t> fail_tick;
-  std::vector<Vec3> positions;
+  std::vector<Vec3> positions;  // of every vehicle as in the snapshot, packed for the grids
   std::vector<controllers::Observation> observations;
 
   // communication: graph of the round start and the inboxes it delivered (CSR by receiver)
@@ -113,6 +113,7 @@ struct World::Impl {
   // sensing: targets within R_s of each vehicle (CSR by vehicle), over a grid of the targets
   UniformGrid target_grid;
   std::vector<Vec3> target_positions;
+  std::array<std::vector<double>, 3> target_axes;  // target_positions per axis, for the direct scan
   std::vector<controllers::TargetSighting> sightings;
   std::vector<uint32_t> sighting_offsets;
 
@@ -153,6 +154,7 @@ World::Impl::Impl(const WorldConfig& config_in, const controllers::RoundRule& ru
   const std::vector<Pose> poses = PlaceVehicles(config);
   const int vehicle_mask = kWallGroup | (config.physical_collisions ? kVehicleGroup : 0);
   vehicles.reserve(n);
+  positions.reserve(n);
   snapshot.vehicles.resize(n);
   for (uint32_t i = 0; i < n; ++i) {
     vehicles.emplace_back(config.profile, &sphere, poses[i]);
@@ -162,6 +164,7 @@ World::Impl::Impl(const WorldConfig& config_in, const controllers::RoundRule& ru
     s.pose = poses[i];
     s.pose.position_m = vehicles.back().BodyPosition();
     s.speed_m_s = 0.0;
+    positions.push_back(s.pose.position_m);
   }
   live = n;
   comm_skin_m = std::max(0.1 * config.comms.range_m, 4.0 * config.profile.v_max_m_s * config.dt_s);
@@ -172,7 +175,6 @@ World::Impl::Impl(const WorldConfig& config_in, const controllers::RoundRule& ru
   done.assign(n, 0);
   commands.assign(n, Command{});
   broadcasts.assign(n, nullptr);
-  positions.resize(n);
   observations.resize(n);
   inbox_offsets.assign(n + 1, 0);
   sighting_offsets.assign(n + 1, 0);
@@ -241,18 +243,18 @@ void World::Impl::Sense() {
 
 void World::Impl::Communicate() {
   // the graph among live vehicles at this round start
-  for (uint32_t i = 0; i < positions.size(); ++i) positions[i] = snapshot.vehicles[i].pose.position_m;
-  graph.Update(positions, alive, config.comms.range_m, comm_skin_m);
-  graph.Links(snapshot.links);
+  graph.Update(positions, alive, config.comms.range_m, comm_skin_m, &snapshot.links);
 
   // each live vehicle hears its live neighbours' last round-start broadcasts, each message lost
   // independently with probability comms.loss; inbox in sender id order. slots are overwritten
   // in place, so an unchanged payload costs no reference-count traffic
   const double loss = config.comms.loss;
+  const bool anyone_broadcast =
+      std::any_of(broadcasts.begin(), broadcasts.end(), [](const auto& b) { return b != nullptr; });
   size_t m = 0;
   for (uint32_t i = 0; i < alive.size(); ++i) {
     inbox_offsets[i] = static_cast<uint32_t>(m);
-    if (!alive[i]) continue;
+    if (!alive[i] || !anyone_broadcast) continue;
     for (uint32_t j : graph.Neighbours(i)) {
       if (!broadcasts[j]) continue;
       if (loss > 0.0 && comms_rng.Bernoulli(loss)) continue;
@@ -301,7 +303,10 @@ void World::Impl::StepPhysics() {
 }
 
 void World::Impl::ReadBack() {
-  for (uint32_t i = 0; i < vehicles.size(); ++i) vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
+  for (uint32_t i = 0; i < vehicles.size(); ++i) {
+    vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
+    positions[i] = snapshot.vehicles[i].pose.position_m;
+  }
 }
 
 void World::Impl::DetectTargets(double time_s, uint64_t round) {
@@ -315,16 +320,25 @@ void World::Impl::DetectTargets(double time_s, uint64_t round) {
   const double rs = config.sensing.range_m;
   // a few targets are scanned directly; many go into a grid
   const bool use_grid = states.size() > kTargetsScannedDirectly;
-  if (use_grid) target_grid.Build(target_positions, {}, rs);
+  if (use_grid) {
+    target_grid.Build(target_positions, {}, rs);
+  } else {
+    for (int a = 0; a < 3; ++a) {
+      target_axes[a].resize(states.size());
+      for (size_t k = 0; k < states.size(); ++k) target_axes[a][k] = target_positions[k][a];
+    }
+  }
+  std::array<double, kTargetsScannedDirectly> d2{};
 
   // each sensing vehicle in id order: its sightings sorted by target id; the first to see a
   // target finds it
   const bool at_vertices = config.sensing.detect == DetectMode::kAtVertices;
+  const double rs2 = rs * rs;
   for (uint32_t i = 0; i < alive.size(); ++i) {
     sighting_offsets[i] = static_cast<uint32_t>(sightings.size());
     if (!alive[i] || (at_vertices && !at_goal[i])) continue;
     const size_t begin = sightings.size();
-    const Vec3 p = snapshot.vehicles[i].pose.position_m;
+    const Vec3 p = positions[i];
     if (use_grid) {
       target_grid.ForEachWithin(p, rs, [&](uint32_t k, double) {
         sightings.push_back({TargetId{k}, target_positions[k]});
@@ -332,8 +346,17 @@ void World::Impl::DetectTargets(double time_s, uint64_t round) {
       std::sort(sightings.begin() + static_cast<std::ptrdiff_t>(begin), sightings.end(),
                 [](const auto& a, const auto& b) { return a.id < b.id; });
     } else {
-      for (uint32_t k = 0; k < target_positions.size(); ++k) {
-        if (SquaredNorm(target_positions[k] - p) <= rs * rs) {
+      // all squared distances first (one array per axis, so the loop vectorizes), then the hits
+      const uint32_t count = static_cast<uint32_t>(target_positions.size());
+      const double* tx = target_axes[0].data();
+      const double* ty = target_axes[1].data();
+      const double* tz = target_axes[2].data();
+      for (uint32_t k = 0; k < count; ++k) {
+        const double dx = tx[k] - p.x, dy = ty[k] - p.y, dz = tz[k] - p.z;
+        d2[k] = dx * dx + dy * dy + dz * dz;
+      }
+      for (uint32_t k = 0; k < count; ++k) {
+        if (d2[k] <= rs2) {
           sightings.push_back({TargetId{k}, target_positions[k]});
         }
       }
@@ -354,7 +377,6 @@ void World::Impl::DetectContacts() {
   // a pair of bodies (failed ones included) comes into contact when closer than r_i + r_j and
   // stays in contact until it separates beyond r_i + r_j + slop (so contact jitter is one onset)
   const double touch_m = 2.0 * config.profile.radius_m;
-  for (uint32_t i = 0; i < positions.size(); ++i) positions[i] = snapshot.vehicles[i].pose.position_m;
   near_pairs.Update(positions, {}, touch_m + contact_slop_m, touch_m);
   contacts_now.clear();
   auto before = contacts_before.begin();

@@ -1,8 +1,10 @@
 #include "scenarios/cli.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <thread>
 
 namespace swarm3d::scenarios {
 
@@ -109,5 +111,21 @@ void ParseSize(std::string_view text, int& width, int& height) {
   width = static_cast<int>(w);
   height = static_cast<int>(h);
 }
+
+uint64_t ParseTrials(std::string_view text) {
+  const uint64_t trials = ParseUint(text, "--trials");
+  if (trials == 0) throw UsageError("--trials: must be at least 1");
+  return trials;
+}
+
+unsigned ParseJobs(std::string_view text) {
+  const uint64_t jobs = ParseUint(text, "--jobs");
+  if (jobs == 0 || jobs > 256) {
+    throw UsageError("--jobs: must be in 1..256 (got " + std::string(text) + ")");
+  }
+  return static_cast<unsigned>(jobs);
+}
+
+unsigned DefaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 }  // namespace swarm3d::scenarios

@@ -54,6 +54,12 @@ Format ParseFormat(std::string_view text);
 uint64_t ParseUint(std::string_view text, std::string_view what);
 /// A whole finite number; `what` names it in the error.
 double ParseNumber(std::string_view text, std::string_view what);
+/// --trials N: a whole number of at least 1.
+uint64_t ParseTrials(std::string_view text);
+/// --jobs J: worker threads, 1..256.
+unsigned ParseJobs(std::string_view text);
+/// The default --jobs: the machine's hardware threads (at least 1).
+unsigned DefaultJobs();
 /// "WxH" with both sides in [16, 8192] pixels.
 void ParseSize(std::string_view text, int& width, int& height);
 

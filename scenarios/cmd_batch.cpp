@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "scenarios/batch.h"
 #include "scenarios/cli.h"
@@ -45,7 +44,7 @@ int CmdBatch(int argc, char** argv) {
   Format format = Format::kTable;
   bool quiet = false;
   bool have_trials = false;
-  spec.jobs = std::max(1u, std::thread::hardware_concurrency());
+  spec.jobs = DefaultJobs();
   try {
     ArgReader args(argc, argv);
     std::string value;
@@ -54,13 +53,10 @@ int CmdBatch(int argc, char** argv) {
         std::cout << kBatchUsage;
         return 0;
       } else if (args.Value("--trials", value)) {
-        spec.trials = ParseUint(value, "--trials");
-        if (spec.trials == 0) throw UsageError("--trials: must be at least 1");
+        spec.trials = ParseTrials(value);
         have_trials = true;
       } else if (args.Value("--jobs", value)) {
-        const uint64_t jobs = ParseUint(value, "--jobs");
-        if (jobs == 0 || jobs > 256) throw UsageError("--jobs: must be in 1..256 (got " + value + ")");
-        spec.jobs = static_cast<unsigned>(jobs);
+        spec.jobs = ParseJobs(value);
       } else if (args.Value("--set", value)) {
         ParseSet(value);
         spec.sets.push_back(value);

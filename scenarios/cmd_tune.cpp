@@ -2,7 +2,6 @@
 // --trials N [--method grid|nelder-mead|sbplx|cobyla] [--budget E] [--jobs J] [--set k=v]...`
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "scenarios/cli.h"
 #include "scenarios/commands.h"
@@ -61,7 +60,7 @@ int CmdTune(int argc, char** argv) {
   std::string out_dir;
   Format format = Format::kTable;
   bool quiet = false;
-  spec.jobs = std::max(1u, std::thread::hardware_concurrency());
+  spec.jobs = DefaultJobs();
   try {
     ArgReader args(argc, argv);
     std::string value;
@@ -78,8 +77,7 @@ int CmdTune(int argc, char** argv) {
       } else if (args.Flag("--maximize")) {
         spec.maximize = true;
       } else if (args.Value("--trials", value)) {
-        spec.trials = ParseUint(value, "--trials");
-        if (spec.trials == 0) throw UsageError("--trials: must be at least 1");
+        spec.trials = ParseTrials(value);
       } else if (args.Value("--method", value)) {
         spec.method = ParseTuneMethod(value);
       } else if (args.Value("--budget", value)) {
@@ -87,9 +85,7 @@ int CmdTune(int argc, char** argv) {
         if (budget < 2 || budget > 100000) throw UsageError("--budget: must be in 2..100000");
         spec.budget = static_cast<int>(budget);
       } else if (args.Value("--jobs", value)) {
-        const uint64_t jobs = ParseUint(value, "--jobs");
-        if (jobs == 0 || jobs > 256) throw UsageError("--jobs: must be in 1..256 (got " + value + ")");
-        spec.jobs = static_cast<unsigned>(jobs);
+        spec.jobs = ParseJobs(value);
       } else if (args.Value("--set", value)) {
         ParseSet(value);
         spec.sets.push_back(value);

@@ -10,7 +10,6 @@
 #include <limits>
 #include <map>
 #include <sstream>
-#include <thread>
 
 #include "controllers/lattice.h"
 #include "scenarios/batch.h"
@@ -585,7 +584,7 @@ int CmdReproduce(int argc, char** argv) {
       "and plots/*.png when gnuplot is installed. Experiment ids:\n";
   ReproduceSpec spec;
   spec.scenario_dir = SWARM3D_SCENARIO_DIR;
-  spec.jobs = std::max(1u, std::thread::hardware_concurrency());
+  spec.jobs = DefaultJobs();
   Format format = Format::kTable;
   bool quiet = false;
   try {
@@ -597,12 +596,9 @@ int CmdReproduce(int argc, char** argv) {
         for (const auto& [id, title] : ReproduceExperiments()) std::cout << "  " << id << ": " << title << "\n";
         return 0;
       } else if (args.Value("--trials", value)) {
-        spec.trials = ParseUint(value, "--trials");
-        if (spec.trials == 0) throw UsageError("--trials: must be at least 1");
+        spec.trials = ParseTrials(value);
       } else if (args.Value("--jobs", value)) {
-        const uint64_t jobs = ParseUint(value, "--jobs");
-        if (jobs == 0 || jobs > 256) throw UsageError("--jobs: must be in 1..256 (got " + value + ")");
-        spec.jobs = static_cast<unsigned>(jobs);
+        spec.jobs = ParseJobs(value);
       } else if (args.Value("--out", value)) {
         spec.out_dir = value;
       } else if (args.Value("--scenarios", value)) {

@@ -107,15 +107,21 @@ TEST(CommGraph, UpdateEqualsBruteForceAsPointsMoveAndDrop) {
   std::vector<uint8_t> include(points.size(), 1);
   Rng rng(4);
   CommGraph updated, brute;
+  std::vector<std::pair<uint32_t, uint32_t>> links, expected_links;
   for (int step = 0; step < 60; ++step) {
     const double move_m = step % 15 == 14 ? 3.0 : 0.1;
     for (Vec3& p : points) p += rng.UnitSphere() * rng.Uniform(0.0, move_m);
     if (step == 20) include[5] = include[77] = 0;
     if (step == 40) include[5] = 1;
-    updated.Update(points, include, 2.5, 1.0);
+    // every other step also asks for the links of the same pass
+    updated.Update(points, include, 2.5, 1.0, step % 2 == 0 ? &links : nullptr);
     brute.BuildBruteForce(points, include, 2.5);
     SCOPED_TRACE(step);
     ExpectSameGraph(updated, brute);
+    if (step % 2 == 0) {
+      brute.Links(expected_links);
+      EXPECT_EQ(links, expected_links);
+    }
   }
 }
 
