@@ -219,7 +219,9 @@ std::string TrialsCsv(const BatchResult& result) {
            std::to_string(t.seed) + "," + (t.ok ? "1" : "0") + "," + CsvField(t.error);
     for (const auto& k : keys) {
       const double x = MetricOf(t, k);
-      csv += "," + (std::isnan(x) ? std::string() : FormatNumber(x));
+      // appended piecewise: `"," + string` trips GCC 12's false -Wrestrict (PR 105651)
+      csv += ',';
+      if (!std::isnan(x)) csv += FormatNumber(x);
     }
     csv += "\n";
   }

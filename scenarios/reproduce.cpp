@@ -130,8 +130,10 @@ std::string RatioRemark(const std::vector<RowResult>& rows) {
   }
   if (text.empty()) return "";
   return "Our mean rounds relative to the thesis's steps: " + text +
-         "the thesis reports one run per case, we report the mean of seeded trials, and our "
-         "vehicles fly each move under their limits, so a round waits for the slowest arrival. ";
+         "rounds count what the thesis's steps count, so a ratio far from 1 is a difference in "
+         "behaviour, not in units: it comes from choices the thesis leaves open (the spreading "
+         "rule, the neighbourhood, detection along the path, step-length parameters, region size; "
+         "DESIGN.md), and the thesis gives its figures without a spread. ";
 }
 
 std::vector<Experiment> Experiments() {
@@ -169,9 +171,11 @@ std::vector<Experiment> Experiments() {
       const RowResult& cube = rows[1];
       if (to.rounds.n == 0 || cube.rounds.n == 0) return std::string("Not enough finished trials to compare. ");
       return "Truncated octahedral search is " + Fmt(100.0 * (1.0 - to.rounds.mean / cube.rounds.mean), 3) +
-             " % shorter in rounds and " + Fmt(100.0 * (1.0 - to.seconds.mean / cube.seconds.mean), 3) +
-             " % in seconds (thesis: about 28 %). The advantage depends on the neighbourhood rule "
-             "(DESIGN.md: between about 20 % and 40 %); the scenarios name the one they use. ";
+             " % shorter than cubic in rounds and " + Fmt(100.0 * (1.0 - to.seconds.mean / cube.seconds.mean), 3) +
+             " % in seconds (negative: longer; thesis: about 28 % shorter). A TO step is longer than a "
+             "cube step, so seconds favour TO less than rounds do. The advantage depends on the "
+             "neighbourhood rule (DESIGN.md: between about 20 % and 40 %) and the spread over trials "
+             "is large; the scenarios name the rule they use. ";
     };
     e.push_back(x);
   }

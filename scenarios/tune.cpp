@@ -209,10 +209,19 @@ std::string CandidatesCsv(const std::vector<TuneParam>& params, const TuneResult
   for (size_t r = 0; r < result.candidates.size(); ++r) {
     const Candidate& c = result.candidates[r];
     csv += std::to_string(r + 1);
-    for (size_t i = 0; i < params.size(); ++i) csv += "," + FormatValue(params[i], c.values[i]);
-    csv += "," + FormatNumber(c.objective.mean) + "," + FormatNumber(c.objective.sd) + "," +
-           FormatNumber(c.objective.ci95_low) + "," + FormatNumber(c.objective.ci95_high) + "," +
-           std::to_string(c.objective.n) + "," + std::to_string(c.failures) + "\n";
+    // appended piecewise: `"," + string` trips GCC 12's false -Wrestrict (PR 105651)
+    std::vector<std::string> fields;
+    for (size_t i = 0; i < params.size(); ++i) fields.push_back(FormatValue(params[i], c.values[i]));
+    for (double x : {c.objective.mean, c.objective.sd, c.objective.ci95_low, c.objective.ci95_high}) {
+      fields.push_back(FormatNumber(x));
+    }
+    fields.push_back(std::to_string(c.objective.n));
+    fields.push_back(std::to_string(c.failures));
+    for (const std::string& f : fields) {
+      csv += ',';
+      csv += f;
+    }
+    csv += '\n';
   }
   return csv;
 }
