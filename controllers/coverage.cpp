@@ -491,32 +491,13 @@ bool ParseVertexSet(std::string_view name, VertexSet& set) {
 }
 
 std::vector<ParamSpec> SpreadParamSpecs() {
-  const auto choice = [](std::string key, std::string def, std::string doc,
-                         std::vector<std::string> choices) {
-    ParamSpec p;
-    p.key = std::move(key);
-    p.kind = ParamKind::kChoice;
-    p.default_value = std::move(def);
-    p.doc = std::move(doc);
-    p.choices = std::move(choices);
-    return p;
-  };
+  const auto choice = ChoiceSpec;
   const auto number = [](std::string key, double def, std::string doc, bool positive) {
-    ParamSpec p;
-    p.key = std::move(key);
-    p.kind = ParamKind::kNumber;
-    p.default_value = def;
-    p.doc = std::move(doc);
-    p.min = 0.0;
-    p.min_exclusive = positive;
-    return p;
+    return NumberSpec(std::move(key), ParamKind::kNumber, def, std::move(doc), 0.0, positive);
   };
-  ParamSpec rounds;
-  rounds.key = "agreement_rounds";
-  rounds.kind = ParamKind::kInt;
-  rounds.default_value = int64_t{3};
-  rounds.doc = "consecutive agreed rounds before an agent starts spreading";
-  rounds.min = 1.0;
+  const ParamSpec rounds =
+      NumberSpec("agreement_rounds", ParamKind::kInt, int64_t{3},
+                 "consecutive agreed rounds before an agent starts spreading", 1.0, false);
   return {
       choice("grid", "truncated_octahedron", "space-filling grid of the vertices",
              {"truncated_octahedron", "cube", "hexagonal_prism", "rhombic_dodecahedron"}),

@@ -25,18 +25,6 @@ bool IsWholeIndex(double v, uint32_t n) {
 
 }  // namespace
 
-ParamSpec NumberSpec(std::string key, ParamKind kind, ParamValue default_value, std::string doc,
-                     double min, bool min_exclusive) {
-  ParamSpec spec;
-  spec.key = std::move(key);
-  spec.kind = kind;
-  spec.default_value = std::move(default_value);
-  spec.doc = std::move(doc);
-  spec.min = min;
-  spec.min_exclusive = min_exclusive;
-  return spec;
-}
-
 FormationFrame FormationFrame::FromHeading(double yaw_rad, double pitch_rad) {
   FormationFrame f;
   f.x = engine::Centreline(yaw_rad, pitch_rad);

@@ -59,10 +59,6 @@ bool IsConnected(uint32_t n, const std::vector<SlotEdge>& edges);
 /// True when slot_of assigns each of the n slots to exactly one vehicle.
 bool IsPermutation(const std::vector<uint32_t>& slot_of, uint32_t n);
 
-/// A spec with a lower bound (exclusive or not) and no upper bound; choices are set after.
-ParamSpec NumberSpec(std::string key, ParamKind kind, ParamValue default_value, std::string doc,
-                     double min = -std::numeric_limits<double>::infinity(),
-                     bool min_exclusive = false);
 /// The parameter specs of a configuration (configuration, slots, spacing_m, random_extent_m,
 /// graph_edges, graph_radius_m), shared by the formation algorithm's schema.
 std::vector<ParamSpec> FormationConfigParams();

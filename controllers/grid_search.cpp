@@ -15,16 +15,6 @@ namespace {
 // origins closer than this fraction of R_s index the same vertices (no key conversion needed)
 constexpr double kSameGridFraction = 0.1;
 
-// a spec with its key, kind, default and doc (range and choices set by the caller)
-ParamSpec Spec(std::string key, ParamKind kind, ParamValue default_value, std::string doc) {
-  ParamSpec spec;
-  spec.key = std::move(key);
-  spec.kind = kind;
-  spec.default_value = std::move(default_value);
-  spec.doc = std::move(doc);
-  return spec;
-}
-
 const char* StopRuleName(StopRule rule) {
   return rule == StopRule::kKnownCount ? "known_count" : "unknown_count";
 }

@@ -9,16 +9,6 @@ namespace swarm3d::controllers {
 
 namespace {
 
-// a spec with its key, kind, default and doc (range and choices set by the caller)
-ParamSpec Spec(std::string key, ParamKind kind, ParamValue default_value, std::string doc) {
-  ParamSpec spec;
-  spec.key = std::move(key);
-  spec.kind = kind;
-  spec.default_value = std::move(default_value);
-  spec.doc = std::move(doc);
-  return spec;
-}
-
 }  // namespace
 
 LevySearchAgent::LevySearchAgent(const SearchConfig& config, LevyMethod method,

@@ -73,6 +73,35 @@ class ParamSet {
   std::map<std::string, ParamValue> values_;
 };
 
+/// A spec with its key, kind, default and doc; range and choices are the caller's to set.
+inline ParamSpec Spec(std::string key, ParamKind kind, ParamValue default_value, std::string doc) {
+  ParamSpec spec;
+  spec.key = std::move(key);
+  spec.kind = kind;
+  spec.default_value = std::move(default_value);
+  spec.doc = std::move(doc);
+  return spec;
+}
+
+/// A spec bounded below by min (exclusive when min_exclusive); no bound by default.
+inline ParamSpec NumberSpec(std::string key, ParamKind kind, ParamValue default_value,
+                            std::string doc,
+                            double min = -std::numeric_limits<double>::infinity(),
+                            bool min_exclusive = false) {
+  ParamSpec spec = Spec(std::move(key), kind, std::move(default_value), std::move(doc));
+  spec.min = min;
+  spec.min_exclusive = min_exclusive;
+  return spec;
+}
+
+/// A choice spec: one of `choices`.
+inline ParamSpec ChoiceSpec(std::string key, std::string default_value, std::string doc,
+                            std::vector<std::string> choices) {
+  ParamSpec spec = Spec(std::move(key), ParamKind::kChoice, std::move(default_value), std::move(doc));
+  spec.choices = std::move(choices);
+  return spec;
+}
+
 /// A set with each spec's default.
 inline ParamSet DefaultParams(const std::vector<ParamSpec>& specs) {
   ParamSet set;

@@ -130,14 +130,7 @@ namespace {
 
 // a number parameter that must be > 0
 ParamSpec PositiveNumber(const std::string& key, double default_value, const std::string& doc) {
-  ParamSpec spec;
-  spec.key = key;
-  spec.kind = ParamKind::kNumber;
-  spec.default_value = default_value;
-  spec.doc = doc;
-  spec.min = 0.0;
-  spec.min_exclusive = true;
-  return spec;
+  return NumberSpec(key, ParamKind::kNumber, default_value, doc, 0.0, true);
 }
 
 }  // namespace

@@ -127,30 +127,14 @@ AlgorithmInfo ShapeAlgorithmInfo() {
   for (ParamSpec& p : SpreadParamSpecs()) {
     if (p.key != "set") info.params.push_back(std::move(p));
   }
-  ParamSpec kind;
-  kind.key = "shape";
-  kind.kind = ParamKind::kChoice;
-  kind.default_value = std::string("sphere");
-  kind.doc = "the shape, centred on the agreed grid origin in the agreed frame";
-  kind.choices = {"sphere", "cuboid", "torus", "ellipsoid"};
-  info.params.push_back(kind);
+  info.params.push_back(ChoiceSpec("shape", "sphere",
+                                   "the shape, centred on the agreed grid origin in the agreed frame",
+                                   {"sphere", "cuboid", "torus", "ellipsoid"}));
   const auto positive = [](std::string key, double def, std::string doc) {
-    ParamSpec p;
-    p.key = std::move(key);
-    p.kind = ParamKind::kNumber;
-    p.default_value = def;
-    p.doc = std::move(doc);
-    p.min = 0.0;
-    p.min_exclusive = true;
-    return p;
+    return NumberSpec(std::move(key), ParamKind::kNumber, def, std::move(doc), 0.0, true);
   };
   const auto list = [](std::string key, std::vector<double> def, std::string doc) {
-    ParamSpec p;
-    p.key = std::move(key);
-    p.kind = ParamKind::kNumberList;
-    p.default_value = std::move(def);
-    p.doc = std::move(doc);
-    return p;
+    return Spec(std::move(key), ParamKind::kNumberList, std::move(def), std::move(doc));
   };
   const ShapeSpec d;
   info.params.push_back(positive("radius_m", d.radius_m, "sphere radius, m"));
