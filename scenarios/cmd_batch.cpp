@@ -105,12 +105,8 @@ int CmdBatch(int argc, char** argv) {
     }
     if (!quiet) std::cerr << "swarm3d: wrote " << (dir / "trials.csv").string() << " and summary.json\n";
     return failures == 0 ? 0 : 1;
-  } catch (const LoadError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "swarm3d: " << e.what() << "\n";
-    return 1;
+    return ReportFailure(e);
   }
 }
 

@@ -319,4 +319,13 @@ int CmdAlgorithms(int argc, char** argv) {
   return 0;
 }
 
+int ReportFailure(const std::exception& e) {
+  if (dynamic_cast<const LoadError*>(&e) != nullptr) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  }
+  std::cerr << "swarm3d: " << e.what() << '\n';
+  return dynamic_cast<const UsageError*>(&e) != nullptr ? 2 : 1;
+}
+
 }  // namespace swarm3d::scenarios

@@ -133,15 +133,8 @@ int CmdTune(int argc, char** argv) {
     }
     if (!quiet) std::cerr << "swarm3d: wrote " << (dir / "candidates.csv").string() << " and best.yaml\n";
     return 0;
-  } catch (const LoadError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const UsageError& e) {
-    std::cerr << "swarm3d: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "swarm3d: " << e.what() << "\n";
-    return 1;
+    return ReportFailure(e);
   }
 }
 

@@ -2,6 +2,8 @@
 // (0 ok, 1 runtime error, 2 bad usage or bad scenario). main.cpp dispatches on the name.
 #pragma once
 
+#include <exception>
+
 namespace swarm3d::scenarios {
 
 int CmdRun(int argc, char** argv);         ///< swarm3d run FILE [...]
@@ -10,5 +12,9 @@ int CmdBatch(int argc, char** argv);       ///< swarm3d batch FILE --trials N [.
 int CmdTune(int argc, char** argv);        ///< swarm3d tune FILE --param k=lo:hi [...]
 int CmdReproduce(int argc, char** argv);   ///< swarm3d reproduce [--trials N] [--out DIR]
 int CmdAlgorithms(int argc, char** argv);  ///< swarm3d algorithms: names, params and docs
+
+/// Prints a command's failure as one line and returns its exit status: 2 for a bad scenario
+/// (LoadError, printed as is) or bad usage, 1 for anything else.
+int ReportFailure(const std::exception& e);
 
 }  // namespace swarm3d::scenarios

@@ -642,12 +642,8 @@ int CmdReproduce(int argc, char** argv) {
       std::cerr << "swarm3d: wrote " << spec.out_dir << "/REPORT.md\n";
     }
     return 0;
-  } catch (const LoadError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "swarm3d: " << e.what() << "\n";
-    return 1;
+    return ReportFailure(e);
   }
 }
 
