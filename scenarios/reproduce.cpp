@@ -136,6 +136,22 @@ std::string RatioRemark(const std::vector<RowResult>& rows) {
          "DESIGN.md), and the thesis gives its figures without a spread. ";
 }
 
+// a search experiment: rounds and seconds to the agents' stop, one more column (default: was
+// every stop correct)
+Experiment SearchExperiment(std::string id, std::string title, std::string claim,
+                            std::string extra_key = "stop_correct",
+                            std::string extra_header = "stop correct") {
+  Experiment x;
+  x.id = std::move(id);
+  x.title = std::move(title);
+  x.claim = std::move(claim);
+  x.rounds_key = "rounds_to_stop";
+  x.seconds_key = "seconds_to_stop";
+  x.extra_key = std::move(extra_key);
+  x.extra_header = std::move(extra_header);
+  return x;
+}
+
 std::vector<Experiment> Experiments() {
   std::vector<Experiment> e;
   {
@@ -156,14 +172,8 @@ std::vector<Experiment> Experiments() {
     e.push_back(x);
   }
   {
-    Experiment x;
-    x.id = "grid_search";
-    x.title = "Grid search: truncated octahedral vs cubic grid (ch. 3)";
-    x.claim = "Search on the truncated octahedral grid takes about 28 % less time than on the cubic grid.";
-    x.rounds_key = "rounds_to_stop";
-    x.seconds_key = "seconds_to_stop";
-    x.extra_key = "stop_correct";
-    x.extra_header = "stop correct";
+    Experiment x = SearchExperiment("grid_search", "Grid search: truncated octahedral vs cubic grid (ch. 3)",
+                                    "Search on the truncated octahedral grid takes about 28 % less time than on the cubic grid.");
     x.rows = {{"truncated octahedron", "search_truncated_octahedron.yaml", {}, kNaN, "about 28 % shorter", kNaN, ""},
               {"cube", "search_cube.yaml", {}, kNaN, "baseline", kNaN, ""}};
     x.remark = [](const std::vector<RowResult>& rows) {
@@ -180,14 +190,8 @@ std::vector<Experiment> Experiments() {
     e.push_back(x);
   }
   {
-    Experiment x;
-    x.id = "sensors";
-    x.title = "Grid search time against the number of vehicles (ch. 3)";
-    x.claim = "More sensors find the targets faster, with diminishing returns (1, 2, 8, 14 sensors).";
-    x.rounds_key = "rounds_to_stop";
-    x.seconds_key = "seconds_to_stop";
-    x.extra_key = "stop_correct";
-    x.extra_header = "stop correct";
+    Experiment x = SearchExperiment("sensors", "Grid search time against the number of vehicles (ch. 3)",
+                                    "More sensors find the targets faster, with diminishing returns (1, 2, 8, 14 sensors).");
     for (int n : {1, 2, 8, 14}) {
       x.rows.push_back({std::to_string(n) + " vehicles", "search_truncated_octahedron.yaml",
                         {"vehicles.count=" + std::to_string(n)}, kNaN, "falls with n", double(n), "grid search"});
@@ -206,14 +210,9 @@ std::vector<Experiment> Experiments() {
     e.push_back(x);
   }
   {
-    Experiment x;
-    x.id = "failure";
-    x.title = "Grid search with a failing vehicle (ch. 3)";
-    x.claim = "With one of six sensors failing mid-search, the others still find all three targets.";
-    x.rounds_key = "rounds_to_stop";
-    x.seconds_key = "seconds_to_stop";
-    x.extra_key = "targets_found";
-    x.extra_header = "targets found";
+    Experiment x = SearchExperiment("failure", "Grid search with a failing vehicle (ch. 3)",
+                                    "With one of six sensors failing mid-search, the others still find all three targets.",
+                                    "targets_found", "targets found");
     x.rows = {{"6 vehicles, 1 fails", "search_failure.yaml", {}, kNaN, "all targets found", kNaN, ""}};
     x.remark = [](const std::vector<RowResult>& rows) {
       return "All targets found in " + std::to_string(rows[0].summary.successes) + " of " +
@@ -222,14 +221,8 @@ std::vector<Experiment> Experiments() {
     e.push_back(x);
   }
   {
-    Experiment x;
-    x.id = "comm_range";
-    x.title = "Grid search against the communication range (ch. 3)";
-    x.claim = "A larger R_c shortens the search, up to a point (R_c/3, R_c, 3R_c).";
-    x.rounds_key = "rounds_to_stop";
-    x.seconds_key = "seconds_to_stop";
-    x.extra_key = "stop_correct";
-    x.extra_header = "stop correct";
+    Experiment x = SearchExperiment("comm_range", "Grid search against the communication range (ch. 3)",
+                                    "A larger R_c shortens the search, up to a point (R_c/3, R_c, 3R_c).");
     x.rows = {{"R_c/3 = 10 m", "search_comm_range.yaml", {"comms.range=10"}, kNaN, "slowest", kNaN, ""},
               {"R_c = 30 m", "search_comm_range.yaml", {"comms.range=30"}, kNaN, "", kNaN, ""},
               {"3R_c = 90 m", "search_comm_range.yaml", {"comms.range=90"}, kNaN, "fastest, gain levels off", kNaN, ""}};
@@ -237,14 +230,9 @@ std::vector<Experiment> Experiments() {
     e.push_back(x);
   }
   {
-    Experiment x;
-    x.id = "levy_methods";
-    x.title = "Search methods on sparse static targets (ch. 4 table)";
-    x.claim = "Mean search time, sparse targets: Lévy 1300, grid Lévy 87, grid normal 125, neighbouring 300 steps.";
-    x.rounds_key = "rounds_to_stop";
-    x.seconds_key = "seconds_to_stop";
-    x.extra_key = "path_length_to_stop_m";
-    x.extra_header = "path to stop (m)";
+    Experiment x = SearchExperiment("levy_methods", "Search methods on sparse static targets (ch. 4 table)",
+                                    "Mean search time, sparse targets: Lévy 1300, grid Lévy 87, grid normal 125, neighbouring 300 steps.",
+                                    "path_length_to_stop_m", "path to stop (m)");
     x.rows = {{"Lévy", "levy_compare_levy.yaml", {}, 1300, "", kNaN, ""},
               {"grid Lévy", "levy_compare_grid_levy.yaml", {}, 87, "", kNaN, ""},
               {"grid normal", "levy_compare_grid_normal.yaml", {}, 125, "", kNaN, ""},
@@ -275,15 +263,9 @@ std::vector<Experiment> Experiments() {
            " points (the thesis: grid Lévy fastest at every point). ";
   };
   {
-    Experiment x;
-    x.id = "clustered_vehicles";
-    x.title = "Four methods on 4 clustered targets with 3, 5 and 7 vehicles (ch. 4, Fig. comp10)";
-    x.claim = "Grid-based Lévy flight finds four clustered targets faster than the other three "
-              "methods with 3, 5 and 7 sensors (10 trials each; figures only, no table).";
-    x.rounds_key = "rounds_to_stop";
-    x.seconds_key = "seconds_to_stop";
-    x.extra_key = "stop_correct";
-    x.extra_header = "stop correct";
+    Experiment x = SearchExperiment("clustered_vehicles", "Four methods on 4 clustered targets with 3, 5 and 7 vehicles (ch. 4, Fig. comp10)",
+                                    "Grid-based Lévy flight finds four clustered targets faster than the other three "
+                                    "methods with 3, 5 and 7 sensors (10 trials each; figures only, no table).");
     for (const auto& [method, label] : kMethods) {
       for (int n : {3, 5, 7}) {
         x.rows.push_back({std::string(label) + ", " + std::to_string(n) + " vehicles", "levy_clustered.yaml",
@@ -297,15 +279,9 @@ std::vector<Experiment> Experiments() {
     e.push_back(x);
   }
   {
-    Experiment x;
-    x.id = "clustered_targets";
-    x.title = "Four methods on 4, 6 and 8 clustered targets with 3 vehicles (ch. 4, Fig. comp11)";
-    x.claim = "With three sensors, grid-based Lévy flight finds 4, 6 and 8 clustered targets in the "
-              "least time of the four methods.";
-    x.rounds_key = "rounds_to_stop";
-    x.seconds_key = "seconds_to_stop";
-    x.extra_key = "stop_correct";
-    x.extra_header = "stop correct";
+    Experiment x = SearchExperiment("clustered_targets", "Four methods on 4, 6 and 8 clustered targets with 3 vehicles (ch. 4, Fig. comp11)",
+                                    "With three sensors, grid-based Lévy flight finds 4, 6 and 8 clustered targets in the "
+                                    "least time of the four methods.");
     for (const auto& [method, label] : kMethods) {
       for (int t : {4, 6, 8}) {
         x.rows.push_back({std::string(label) + ", " + std::to_string(t) + " targets", "levy_clustered.yaml",
@@ -319,14 +295,8 @@ std::vector<Experiment> Experiments() {
     e.push_back(x);
   }
   {
-    Experiment x;
-    x.id = "moving";
-    x.title = "Moving targets: grid Lévy vs Lévy (ch. 5)";
-    x.claim = "Two sensors find two moving targets (27 steps in the run shown); grid Lévy beats Lévy.";
-    x.rounds_key = "rounds_to_stop";
-    x.seconds_key = "seconds_to_stop";
-    x.extra_key = "stop_correct";
-    x.extra_header = "stop correct";
+    Experiment x = SearchExperiment("moving", "Moving targets: grid Lévy vs Lévy (ch. 5)",
+                                    "Two sensors find two moving targets (27 steps in the run shown); grid Lévy beats Lévy.");
     x.rows = {{"grid Lévy", "moving_targets.yaml", {"algorithm.method=grid_levy"}, 27, "", kNaN, ""},
               {"Lévy", "moving_targets.yaml", {"algorithm.method=levy"}, kNaN, "slower", kNaN, ""},
               {"grid Lévy, 2 of 4 fail", "moving_failure.yaml", {}, kNaN, "still finds both", kNaN, ""}};
