@@ -26,13 +26,13 @@ constexpr double kSpeedMS = 1.0;
 constexpr int kWarmUpTicks = 30;
 
 // flies a wide circle at cruise speed; when talkative, broadcasts the same payload every round
-struct CircleAgent : controllers::Agent {
+struct CircleAgent : engine::Agent {
   bool talkative = false;
-  std::shared_ptr<const controllers::MessagePayload> payload =
-      std::make_shared<controllers::MessagePayload>();
-  void Reset(const controllers::AgentContext&) override {}
-  controllers::Decision Step(const controllers::Observation& o) override {
-    controllers::Decision d;
+  std::shared_ptr<const engine::MessagePayload> payload =
+      std::make_shared<engine::MessagePayload>();
+  void Reset(const engine::AgentContext&) override {}
+  engine::Decision Step(const engine::Observation& o) override {
+    engine::Decision d;
     d.command = {kSpeedMS, 0.0, 0.2};
     if (talkative && o.round_start) d.broadcast = payload;
     return d;
@@ -134,9 +134,9 @@ int main() {
               "ratio", "talk_ms", "ratio", "graph_ms", "naive_ms", "speedup", "degree");
   for (uint32_t n : {100u, 1000u, 10000u, 100000u}) {
     const engine::WorldConfig config = BenchConfig(n);
-    engine::World world(config, {controllers::RoundRule::Kind::kPeriodic, kDtS, 60.0});
+    engine::World world(config, {engine::RoundRule::Kind::kPeriodic, kDtS, 60.0});
     std::vector<CircleAgent> agents(n);
-    std::vector<controllers::Agent*> ptrs;
+    std::vector<engine::Agent*> ptrs;
     for (auto& a : agents) ptrs.push_back(&a);
     BareBullet bare(config, world.snapshot());
 

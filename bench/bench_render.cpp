@@ -30,9 +30,9 @@ constexpr int kTrailPoints = 20;
 // grid of 512 vertices, half occupied
 struct Scene {
   engine::Snapshot snapshot;
-  controllers::Overlay overlay;
+  engine::Overlay overlay;
   render::TrailHistory trails;
-  scenarios::RenderSpec spec;
+  render::RenderSpec spec;
 };
 
 Scene MakeScene(int n, double region_m = 100, double sensing_m = 8, double comm_m = 6) {
@@ -94,8 +94,8 @@ Scene MakeScene(int n, double region_m = 100, double sensing_m = 8, double comm_
         const double step_m = region_m / 8;
         scene.overlay.points.push_back(
             {{step_m * (x + 0.5), step_m * (y + 0.5), step_m * (z + 0.5)},
-             (x + y + z) % 2 == 0 ? controllers::OverlayPoint::Style::kOccupied
-                                  : controllers::OverlayPoint::Style::kVacant});
+             (x + y + z) % 2 == 0 ? engine::OverlayPoint::Style::kOccupied
+                                  : engine::OverlayPoint::Style::kVacant});
       }
     }
   }

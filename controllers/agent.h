@@ -1,14 +1,10 @@
-// The Agent interface: one per vehicle, sees only local information (its own state, the time,
-// the region bounds, its own sensor, and last round's messages from neighbours within R_c).
+// Controllers' view of the World's agent contract (engine/agent.h): one Agent per vehicle, seeing
+// only local information (its own state, the time, the region bounds, its own sensor, and last
+// round's messages from neighbours within R_c). The names are brought into swarm3d::controllers.
 #pragma once
 
-#include <cstdint>
-#include <memory>
-#include <span>
-
-#include "engine/rng.h"
+#include "engine/agent.h"
 #include "engine/types.h"
-#include "engine/vehicle_profile.h"
 
 namespace swarm3d::controllers {
 
@@ -17,67 +13,13 @@ using engine::TargetId;
 using engine::Vec3;
 using engine::VehicleId;
 
-/// Base of every algorithm's message. Broadcast messages are immutable and shared by receivers.
-struct MessagePayload {
-  virtual ~MessagePayload() = default;
-};
-
-/// A message received from a neighbour: sent at the previous round boundary.
-struct Message {
-  VehicleId from;
-  std::shared_ptr<const MessagePayload> payload;
-};
-
-/// A target the vehicle's own sensor sees this tick (within R_s).
-struct TargetSighting {
-  TargetId id;
-  Vec3 position_m;
-};
-
-/// What the agent knows when it decides: local information only.
-struct Observation {
-  double time_s = 0.0;
-  uint64_t tick = 0;
-  uint64_t round = 0;        ///< index of the current round (starts at 0)
-  bool round_start = false;  ///< true on the first tick of a round: inbox is filled, broadcast now
-  engine::VehicleState self;
-  std::span<const Message> inbox;             ///< messages sent at the previous round boundary
-  std::span<const TargetSighting> sightings;  ///< targets within R_s of this vehicle now
-};
-
-/// What the agent asks for: a command every tick, a broadcast at round starts.
-struct Decision {
-  Command command;
-  bool at_goal = true;  ///< arrival rounds end when every live agent is at its goal
-  bool done = false;    ///< the agent's own stop rule is met (search algorithms)
-  std::shared_ptr<const MessagePayload> broadcast;  ///< read at round starts; null = silent
-};
-
-/// Fixed facts a vehicle knows about itself and its deployment.
-struct AgentContext {
-  VehicleId id;
-  uint32_t vehicle_count = 0;
-  engine::VehicleProfile profile;
-  engine::Box region;
-  double sensing_range_m = 0.0;
-  double comm_range_m = 0.0;
-  double dt_s = 0.01;
-  uint64_t seed = 0;
-  uint64_t trial = 0;
-  /// this agent's own random stream, derived from (seed, trial, vehicle id)
-  engine::Rng Stream() const {
-    return engine::Rng(seed, trial, engine::StreamKind::kAgent, id.value);
-  }
-};
-
-/// One vehicle's controller. Memory is member state, cleared by Reset.
-class Agent {
- public:
-  virtual ~Agent() = default;
-  /// Clears all memory and binds the agent to its vehicle.
-  virtual void Reset(const AgentContext& context) = 0;
-  /// Called every tick for a live vehicle, in id order.
-  virtual Decision Step(const Observation& observation) = 0;
-};
+using engine::Agent;
+using engine::AgentContext;
+using engine::Decision;
+using engine::Message;
+using engine::MessagePayload;
+using engine::Observation;
+using engine::RoundRule;
+using engine::TargetSighting;
 
 }  // namespace swarm3d::controllers

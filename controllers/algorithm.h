@@ -13,37 +13,18 @@
 
 #include "controllers/agent.h"
 #include "controllers/params.h"
+#include "engine/overlay.h"
 #include "engine/snapshot.h"
 #include "engine/world_config.h"
 
 namespace swarm3d::controllers {
 
-/// How rounds (communication instants) are delimited.
-struct RoundRule {
-  enum class Kind {
-    kArrival,   ///< a round ends when every live agent is at its goal, or after timeout_s
-    kPeriodic,  ///< a round every period_s (the formation law's comm_period)
-  };
-  Kind kind = Kind::kArrival;
-  double period_s = 0.01;
-  double timeout_s = 60.0;
-};
+using engine::Overlay;
+using engine::OverlayPoint;
 
 using SummaryValue = std::variant<bool, int64_t, double, std::string, std::vector<double>>;
 /// Algorithm-specific summary.json entries, in order.
 using Summary = std::vector<std::pair<std::string, SummaryValue>>;
-
-/// Things the renderer may draw for an algorithm, in world coordinates.
-struct OverlayPoint {
-  enum class Style { kVacant, kOccupied, kSlot, kGoal };
-  Vec3 position_m;
-  Style style = Style::kVacant;
-};
-
-struct Overlay {
-  std::vector<OverlayPoint> points;  ///< grid vertices, formation slots, goals
-  std::string headline;              ///< e.g. "occupancy 87.0 %", "targets 2/3"
-};
 
 /// What an algorithm is told about the run it is part of (the deployment, not the world state).
 struct RunContext {

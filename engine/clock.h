@@ -1,5 +1,5 @@
 // The simulation clock: an integer tick count at fixed dt (time = tick·dt, never accumulated)
-// and the round bookkeeping of a controllers::RoundRule.
+// and the round bookkeeping of a RoundRule.
 #pragma once
 
 #include <algorithm>
@@ -7,18 +7,17 @@
 #include <cstdint>
 #include <limits>
 
-#include "controllers/algorithm.h"
+#include "engine/agent.h"
 
 namespace swarm3d::engine {
 
 class Clock {
  public:
-  Clock(double dt_s, const controllers::RoundRule& rule)
+  Clock(double dt_s, const RoundRule& rule)
       : dt_s_(dt_s),
         kind_(rule.kind),
-        limit_ticks_(TicksOf(rule.kind == controllers::RoundRule::Kind::kPeriodic ? rule.period_s
-                                                                                   : rule.timeout_s,
-                             dt_s)) {}
+        limit_ticks_(TicksOf(
+            rule.kind == RoundRule::Kind::kPeriodic ? rule.period_s : rule.timeout_s, dt_s)) {}
 
   /// Ticks completed so far.
   uint64_t tick() const { return tick_; }
@@ -39,8 +38,7 @@ class Clock {
     ++tick_;
     ++round_ticks_;
     const bool timed_out = round_ticks_ >= limit_ticks_;
-    round_ended_ = kind_ == controllers::RoundRule::Kind::kArrival ? (all_at_goal || timed_out)
-                                                                    : timed_out;
+    round_ended_ = kind_ == RoundRule::Kind::kArrival ? (all_at_goal || timed_out) : timed_out;
     if (round_ended_) {
       ++round_;
       round_ticks_ = 0;
@@ -57,7 +55,7 @@ class Clock {
 
  private:
   double dt_s_;
-  controllers::RoundRule::Kind kind_;
+  RoundRule::Kind kind_;
   uint64_t limit_ticks_;
   uint64_t tick_ = 0;
   uint64_t round_ = 0;

@@ -55,14 +55,14 @@ void Validate(const WorldConfig& c) {
 }  // namespace
 
 struct World::Impl {
-  Impl(const WorldConfig& config, const controllers::RoundRule& rules);
+  Impl(const WorldConfig& config, const RoundRule& rules);
   ~Impl();
 
   // the stages of a tick, in order
   void ApplyFailures();
   void Sense();
   void Communicate();
-  void Decide(std::span<controllers::Agent* const> agents);
+  void Decide(std::span<Agent* const> agents);
   void Actuate();
   void StepPhysics();
   void ReadBack();
@@ -98,15 +98,15 @@ struct World::Impl {
   std::vector<uint8_t> at_goal;
   std::vector<uint8_t> done;
   std::vector<Command> commands;
-  std::vector<std::shared_ptr<const controllers::MessagePayload>> broadcasts;  // last round start
+  std::vector<std::shared_ptr<const MessagePayload>> broadcasts;  // last round start
   std::vector<uint64_t> fail_tick;
   std::vector<Vec3> positions;  // of every vehicle as in the snapshot, packed for the grids
-  std::vector<controllers::Observation> observations;
+  std::vector<Observation> observations;
 
   // communication: graph of the round start and the inboxes it delivered (CSR by receiver)
   CommGraph graph;
   double comm_skin_m = 0.0;  // Verlet skin of the graph's candidate lists
-  std::vector<controllers::Message> inbox;
+  std::vector<Message> inbox;
   std::vector<uint32_t> inbox_offsets;
   Rng comms_rng;
 
@@ -114,7 +114,7 @@ struct World::Impl {
   UniformGrid target_grid;
   std::vector<Vec3> target_positions;
   std::array<std::vector<double>, 3> target_axes;  // target_positions per axis, for the direct scan
-  std::vector<controllers::TargetSighting> sightings;
+  std::vector<TargetSighting> sightings;
   std::vector<uint32_t> sighting_offsets;
 
   // contacts: candidate pairs within r_i + r_j + slop, and the pairs in contact (i < j, sorted)
@@ -127,7 +127,7 @@ struct World::Impl {
   uint32_t random_failures = 0;
 };
 
-World::Impl::Impl(const WorldConfig& config_in, const controllers::RoundRule& rules)
+World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules)
     : config((Validate(config_in), config_in)),
       clock(config.dt_s, rules),
       region(config.region,
@@ -230,7 +230,7 @@ void World::Impl::ApplyFailures() {
 void World::Impl::Sense() {
   const bool round_start = clock.round_start();
   for (uint32_t i = 0; i < observations.size(); ++i) {
-    controllers::Observation& o = observations[i];
+    Observation& o = observations[i];
     o.time_s = clock.time_s();
     o.tick = clock.tick();
     o.round = clock.round();
@@ -271,13 +271,13 @@ void World::Impl::Communicate() {
   }
 }
 
-void World::Impl::Decide(std::span<controllers::Agent* const> agents) {
+void World::Impl::Decide(std::span<Agent* const> agents) {
   const bool round_start = clock.round_start();
   bool every_done = live > 0;
   for (uint32_t i = 0; i < alive.size(); ++i) {
     if (!alive[i]) continue;
     if (agents[i] == nullptr) throw std::invalid_argument("World::Tick: vehicle without an agent");
-    controllers::Decision d = agents[i]->Step(observations[i]);
+    Decision d = agents[i]->Step(observations[i]);
     commands[i] = d.command;
     at_goal[i] = d.at_goal ? 1 : 0;
     done[i] = d.done ? 1 : 0;
@@ -407,12 +407,12 @@ void World::Impl::Record() {
   snapshot.targets.assign(targets.states().begin(), targets.states().end());
 }
 
-World::World(const WorldConfig& config, const controllers::RoundRule& rounds)
+World::World(const WorldConfig& config, const RoundRule& rounds)
     : impl_(std::make_unique<Impl>(config, rounds)) {}
 
 World::~World() = default;
 
-void World::Tick(std::span<controllers::Agent* const> agents) {
+void World::Tick(std::span<Agent* const> agents) {
   if (agents.size() != impl_->vehicles.size()) {
     throw std::invalid_argument("World::Tick: one agent per vehicle is needed");
   }

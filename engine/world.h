@@ -7,8 +7,7 @@
 #include <memory>
 #include <span>
 
-#include "controllers/agent.h"
-#include "controllers/algorithm.h"
+#include "engine/agent.h"
 #include "engine/snapshot.h"
 #include "engine/world_config.h"
 
@@ -17,14 +16,14 @@ namespace swarm3d::engine {
 class World {
  public:
   /// Builds the Bullet world, walls, vehicles (placed from config) and targets.
-  World(const WorldConfig& config, const controllers::RoundRule& rounds);
+  World(const WorldConfig& config, const RoundRule& rounds);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
   /// One tick: sense → communicate (round starts) → decide → actuate → step → read back,
   /// detect targets and contacts → record. agents[i] drives vehicle i.
-  void Tick(std::span<controllers::Agent* const> agents);
+  void Tick(std::span<Agent* const> agents);
 
   /// The world after the last tick.
   const Snapshot& snapshot() const;

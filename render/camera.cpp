@@ -118,15 +118,15 @@ bool ProjectToPixel(const Camera& camera, int width, int height, const Vec3& p_m
   return true;
 }
 
-Camera FrameCamera(const scenarios::RenderSpec& spec, const engine::Snapshot& snapshot) {
+Camera FrameCamera(const RenderSpec& spec, const engine::Snapshot& snapshot) {
   const double aspect = static_cast<double>(spec.width) / spec.height;
   const engine::Box& region = snapshot.region;
   switch (spec.camera) {
-    case scenarios::RenderSpec::Camera::kFixed:
+    case RenderSpec::Camera::kFixed:
       return AroundBox(region, kAzimuthDeg, aspect, false);
-    case scenarios::RenderSpec::Camera::kOrbit:
+    case RenderSpec::Camera::kOrbit:
       return AroundBox(region, kAzimuthDeg + spec.orbit_deg_per_s * snapshot.time_s, aspect, true);
-    case scenarios::RenderSpec::Camera::kFollow:
+    case RenderSpec::Camera::kFollow:
       break;
   }
   // follow: centre of the live vehicles, framing their spread plus the sensing radius (never

@@ -5,7 +5,7 @@
 #include <array>
 
 #include "engine/snapshot.h"
-#include "scenarios/scenario.h"
+#include "render/render_spec.h"
 
 namespace swarm3d::render {
 
@@ -41,6 +41,6 @@ bool ProjectToPixel(const Camera& camera, int width, int height, const Vec3& p_m
 
 /// The camera a RenderSpec asks for at this snapshot: fixed and orbiting cameras frame the whole
 /// region; the follow camera centres the live vehicles and frames their spread.
-Camera FrameCamera(const scenarios::RenderSpec& spec, const engine::Snapshot& snapshot);
+Camera FrameCamera(const RenderSpec& spec, const engine::Snapshot& snapshot);
 
 }  // namespace swarm3d::render

@@ -42,7 +42,7 @@ void RemoveOldFrames(const std::filesystem::path& dir) {
 }  // namespace
 
 struct FrameRecorder::Impl {
-  Impl(const scenarios::RenderSpec& render_spec, const std::string& dir, const std::string& name)
+  Impl(const RenderSpec& render_spec, const std::string& dir, const std::string& name)
       : spec(render_spec),
         frames_dir(dir),
         scenario_name(name),
@@ -51,7 +51,7 @@ struct FrameRecorder::Impl {
         title_font(kDefaultFontPath, std::max(11, render_spec.height * 32 / 1000)),
         body_font(kDefaultFontPath, std::max(10, render_spec.height * 24 / 1000)) {}
 
-  scenarios::RenderSpec spec;
+  RenderSpec spec;
   std::filesystem::path frames_dir;
   std::string scenario_name;
   OsmesaContext context;
@@ -82,7 +82,7 @@ struct FrameRecorder::Impl {
   }
 };
 
-FrameRecorder::FrameRecorder(const scenarios::RenderSpec& spec, const std::string& frames_dir,
+FrameRecorder::FrameRecorder(const RenderSpec& spec, const std::string& frames_dir,
                              const std::string& scenario_name) {
   std::error_code error;
   std::filesystem::create_directories(frames_dir, error);
@@ -97,7 +97,7 @@ FrameRecorder::FrameRecorder(const scenarios::RenderSpec& spec, const std::strin
 FrameRecorder::~FrameRecorder() = default;
 
 void FrameRecorder::Capture(const engine::Snapshot& snapshot,
-                            const controllers::Overlay& overlay) {
+                            const engine::Overlay& overlay) {
   Impl& s = *impl_;
   if (s.finished) throw std::logic_error("render: FrameRecorder::Capture after Finish");
   // the previous frame rasterized while the simulation ran; collect it before drawing over it

@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "controllers/algorithm.h"
+#include "engine/overlay.h"
 #include "engine/snapshot.h"
-#include "scenarios/scenario.h"
+#include "render/render_spec.h"
 
 namespace swarm3d::render {
 
@@ -16,14 +16,14 @@ class FrameRecorder {
  public:
   /// Creates the GL context and the frames folder; throws std::runtime_error with a clear
   /// message when either cannot be made.
-  FrameRecorder(const scenarios::RenderSpec& spec, const std::string& frames_dir,
+  FrameRecorder(const RenderSpec& spec, const std::string& frames_dir,
                 const std::string& scenario_name);
   ~FrameRecorder();
   FrameRecorder(const FrameRecorder&) = delete;
   FrameRecorder& operator=(const FrameRecorder&) = delete;
 
   /// Renders one frame of the snapshot with the algorithm's overlay and queues it for writing.
-  void Capture(const engine::Snapshot& snapshot, const controllers::Overlay& overlay);
+  void Capture(const engine::Snapshot& snapshot, const engine::Overlay& overlay);
   /// Waits for every queued frame to be written; throws on a write error. Returns frames written.
   int Finish();
 

@@ -253,8 +253,8 @@ double MarkerSize(const engine::Snapshot& snapshot) {
 }
 
 std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot,
-                                const controllers::Overlay& overlay,
-                                const scenarios::RenderSpec& spec) {
+                                const engine::Overlay& overlay,
+                                const RenderSpec& spec) {
   std::vector<LegendEntry> legend;
   bool failed = false;
   for (const auto& v : snapshot.vehicles) failed = failed || !v.alive;
@@ -420,8 +420,8 @@ void SceneRenderer::DrawMeshes(const std::vector<float>& instances, bool water) 
                           static_cast<GLsizei>(instances.size() / kMeshFloats));
 }
 
-void SceneRenderer::Draw(const engine::Snapshot& snapshot, const controllers::Overlay& overlay,
-                         const Camera& camera, const scenarios::RenderSpec& spec,
+void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay& overlay,
+                         const Camera& camera, const RenderSpec& spec,
                          const TrailHistory* trails) {
   context_.MakeCurrent();
   const int width = context_.Width();
@@ -508,16 +508,16 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const controllers::Ov
   if (spec.show_grid) {
     for (const auto& p : overlay.points) {
       switch (p.style) {
-        case controllers::OverlayPoint::Style::kVacant:
+        case engine::OverlayPoint::Style::kVacant:
           AddSphere(discs, p.position_m, 0.28 * marker_m, palette::kVacant, 1.0f);
           break;
-        case controllers::OverlayPoint::Style::kOccupied:
+        case engine::OverlayPoint::Style::kOccupied:
           AddSphere(discs, p.position_m, 0.30 * marker_m, palette::kOccupied, 1.0f);
           break;
-        case controllers::OverlayPoint::Style::kSlot:
+        case engine::OverlayPoint::Style::kSlot:
           AddSphere(discs, p.position_m, 0.45 * marker_m, palette::kSlot, 1.0f);
           break;
-        case controllers::OverlayPoint::Style::kGoal:
+        case engine::OverlayPoint::Style::kGoal:
           AddSphere(discs, p.position_m, 0.25 * marker_m, palette::kGoal, 1.0f);
           break;
       }

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "controllers/algorithm.h"
+#include "engine/overlay.h"
 #include "engine/snapshot.h"
 #include "render/camera.h"
 #include "render/osmesa_context.h"
 #include "render/overlay.h"
-#include "scenarios/scenario.h"
+#include "render/render_spec.h"
 
 namespace swarm3d::render {
 
@@ -68,8 +68,8 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   /// Draws the scene into the context's framebuffer (read it with OsmesaContext::ReadRgb).
-  void Draw(const engine::Snapshot& snapshot, const controllers::Overlay& overlay,
-            const Camera& camera, const scenarios::RenderSpec& spec, const TrailHistory* trails);
+  void Draw(const engine::Snapshot& snapshot, const engine::Overlay& overlay,
+            const Camera& camera, const RenderSpec& spec, const TrailHistory* trails);
   /// Samples per pixel of mesh scenes (1 when multisampling is unavailable).
   int Samples() const { return samples_; }
 
@@ -100,7 +100,7 @@ double MarkerSize(const engine::Snapshot& snapshot);
 
 /// The legend entries for what this frame shows.
 std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot,
-                                const controllers::Overlay& overlay,
-                                const scenarios::RenderSpec& spec);
+                                const engine::Overlay& overlay,
+                                const RenderSpec& spec);
 
 }  // namespace swarm3d::render

@@ -8,6 +8,7 @@
 
 #include "controllers/params.h"
 #include "engine/world_config.h"
+#include "render/render_spec.h"
 
 namespace swarm3d::scenarios {
 
@@ -26,25 +27,8 @@ struct OutputSpec {
   bool metrics = true;    ///< write metrics.csv
 };
 
-struct RenderSpec {
-  enum class Camera { kFixed, kOrbit, kFollow };
-  bool enabled = false;  ///< --frames or render.enabled
-  int width = 1280;
-  int height = 720;
-  uint64_t every_rounds = 1;  ///< a frame every N rounds (0 = use every_seconds)
-  double every_seconds = 0;   ///< a frame every T simulated seconds (0 = use every_rounds)
-  Camera camera = Camera::kOrbit;
-  double orbit_deg_per_s = 2.0;  ///< orbit camera speed, per simulated second
-  bool show_sensing = true;
-  bool show_links = true;
-  bool show_grid = true;
-  bool show_trails = true;
-  int trail_length = 60;  ///< points kept per trail
-  bool video = false;     ///< also write run.mp4 when ffmpeg is present
-  /// which mesh draws the vehicles (UAV for air, AUV for water); the runner copies
-  /// world.profile.medium here
-  engine::Medium medium = engine::Medium::kAir;
-};
+/// How frames are rendered (render/render_spec.h).
+using RenderSpec = render::RenderSpec;
 
 struct Scenario {
   std::string name = "scenario";

@@ -5,7 +5,7 @@
 namespace swarm3d::engine {
 namespace {
 
-using Kind = controllers::RoundRule::Kind;
+using Kind = RoundRule::Kind;
 
 TEST(Clock, TimeIsTickTimesDt) {
   Clock clock(0.01, {Kind::kPeriodic, 0.01, 60.0});

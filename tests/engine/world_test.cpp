@@ -13,12 +13,6 @@
 namespace swarm3d::engine {
 namespace {
 
-using controllers::Agent;
-using controllers::AgentContext;
-using controllers::Decision;
-using controllers::Observation;
-using controllers::RoundRule;
-
 constexpr double kPi = 3.14159265358979323846;
 
 // a test agent whose decision is a function of its observation
@@ -231,7 +225,7 @@ TEST(World, NoVehicleLeavesTheRegionEvenPressedAtWallsAndCorners) {
 }
 
 // a broadcast carrying its sender and round
-struct RoundMessage : controllers::MessagePayload {
+struct RoundMessage : MessagePayload {
   RoundMessage(uint32_t f, uint64_t r) : from(f), round(r) {}
   uint32_t from;
   uint64_t round;

@@ -28,8 +28,8 @@ TEST(CameraTest, ProjectionMatchesAPinholeLookingDown) {
 TEST(CameraTest, FixedAndOrbitFrameEveryCornerOfTheRegion) {
   engine::Snapshot snapshot;
   snapshot.region = {{-20, 0, 0}, {180, 60, 40}};
-  scenarios::RenderSpec spec;
-  for (auto kind : {scenarios::RenderSpec::Camera::kFixed, scenarios::RenderSpec::Camera::kOrbit}) {
+  RenderSpec spec;
+  for (auto kind : {RenderSpec::Camera::kFixed, RenderSpec::Camera::kOrbit}) {
     spec.camera = kind;
     for (double t_s : {0.0, 37.0, 101.0}) {
       snapshot.time_s = t_s;
@@ -59,8 +59,8 @@ TEST(CameraTest, FixedAndOrbitFrameEveryCornerOfTheRegion) {
 TEST(CameraTest, OrbitTurnsWithSimulatedTime) {
   engine::Snapshot snapshot;
   snapshot.region = {{0, 0, 0}, {100, 100, 100}};
-  scenarios::RenderSpec spec;
-  spec.camera = scenarios::RenderSpec::Camera::kOrbit;
+  RenderSpec spec;
+  spec.camera = RenderSpec::Camera::kOrbit;
   spec.orbit_deg_per_s = 3.0;
   const Camera a = FrameCamera(spec, snapshot);
   snapshot.time_s = 30.0;  // 90 degrees later
@@ -81,8 +81,8 @@ TEST(CameraTest, FollowCentresTheLiveVehicles) {
   snapshot.vehicles[1].pose.position_m = {20, 30, 40};
   snapshot.vehicles[2].pose.position_m = {90, 90, 90};
   snapshot.vehicles[2].alive = false;
-  scenarios::RenderSpec spec;
-  spec.camera = scenarios::RenderSpec::Camera::kFollow;
+  RenderSpec spec;
+  spec.camera = RenderSpec::Camera::kFollow;
   const Camera camera = FrameCamera(spec, snapshot);
   EXPECT_NEAR(camera.target_m.x, 15.0, 1e-9);
   EXPECT_NEAR(camera.target_m.y, 25.0, 1e-9);

@@ -34,13 +34,13 @@ TEST(FrameRecorderTest, WritesNumberedFramesOfTheRequestedSize) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "frame_000009.png") << "stale";
-  scenarios::RenderSpec spec;
+  RenderSpec spec;
   spec.width = 200;
   spec.height = 120;
   engine::Snapshot s = SmallScene();
-  controllers::Overlay overlay;
+  engine::Overlay overlay;
   overlay.headline = "occupancy 25.0 %";
-  overlay.points.push_back({{6, 6, 5}, controllers::OverlayPoint::Style::kVacant});
+  overlay.points.push_back({{6, 6, 5}, engine::OverlayPoint::Style::kVacant});
   {
     FrameRecorder recorder(spec, dir.string(), "test scene");
     EXPECT_FALSE(std::filesystem::exists(dir / "frame_000009.png"));
@@ -69,7 +69,7 @@ TEST(FrameRecorderTest, WritesNumberedFramesOfTheRequestedSize) {
 
 TEST(FrameRecorderTest, UncreatableFolderIsAClearError) {
   std::ofstream("/tmp/swarm3d_not_a_dir") << "x";
-  scenarios::RenderSpec spec;
+  RenderSpec spec;
   try {
     FrameRecorder recorder(spec, "/tmp/swarm3d_not_a_dir/frames", "x");
     FAIL() << "no error";

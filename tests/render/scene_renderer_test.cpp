@@ -88,9 +88,9 @@ class SceneRendererTest : public ::testing::Test {
   OsmesaContext context_;
   SceneRenderer renderer_;
   engine::Snapshot snapshot_;
-  controllers::Overlay overlay_;
+  engine::Overlay overlay_;
   Camera camera_;
-  scenarios::RenderSpec spec_;
+  RenderSpec spec_;
 };
 
 TEST_F(SceneRendererTest, VehicleTargetAndEdgeProjectWhereExpected) {
@@ -153,8 +153,8 @@ TEST_F(SceneRendererTest, SensingSphereTintsAroundTheVehicle) {
 }
 
 TEST_F(SceneRendererTest, GridVerticesDrawnInTwoColoursOnlyWhenShown) {
-  overlay_.points.push_back({{2.0, 2.0, 5.0}, controllers::OverlayPoint::Style::kVacant});
-  overlay_.points.push_back({{8.0, 8.0, 5.0}, controllers::OverlayPoint::Style::kOccupied});
+  overlay_.points.push_back({{2.0, 2.0, 5.0}, engine::OverlayPoint::Style::kVacant});
+  overlay_.points.push_back({{8.0, 8.0, 5.0}, engine::OverlayPoint::Style::kOccupied});
   int xv = 0, yv = 0, xo = 0, yo = 0;
   Project(overlay_.points[0].position_m, xv, yv);
   Project(overlay_.points[1].position_m, xo, yo);
@@ -243,7 +243,7 @@ TEST(SceneRendererHeadingTest, MeshPointsAlongYawAndPitch) {
   snapshot.region = {{0, 0, 0}, {10, 10, 10}};
   snapshot.vehicles.resize(1);
   snapshot.vehicles[0].pose.position_m = {5, 5, 5};
-  scenarios::RenderSpec spec;
+  RenderSpec spec;
   spec.show_sensing = false;
   spec.show_grid = false;
   Camera side;  // looking along +y: image right is +x, image up is +z
@@ -302,15 +302,15 @@ TEST(TrailHistoryTest, KeepsTheLastPointsOfEachTrail) {
 TEST(LegendTest, NamesOnlyWhatIsShown) {
   engine::Snapshot s;
   s.vehicles.resize(1);
-  scenarios::RenderSpec spec;
+  RenderSpec spec;
   spec.medium = engine::Medium::kWater;
-  controllers::Overlay overlay;
+  engine::Overlay overlay;
   auto legend = Legend(s, overlay, spec);
   ASSERT_EQ(legend.size(), 1u);
   EXPECT_EQ(legend[0].label, "AUV");
   s.targets.resize(1);
   s.targets[0].found = true;
-  overlay.points.push_back({{0, 0, 0}, controllers::OverlayPoint::Style::kSlot});
+  overlay.points.push_back({{0, 0, 0}, engine::OverlayPoint::Style::kSlot});
   legend = Legend(s, overlay, spec);
   ASSERT_EQ(legend.size(), 3u);
   EXPECT_EQ(legend[1].label, "target found");
