@@ -7,8 +7,10 @@ add_library(swarm3d_lattice STATIC lattice.cpp)
 target_link_libraries(swarm3d_lattice PUBLIC swarm3d::core)
 add_library(swarm3d::lattice ALIAS swarm3d_lattice)
 
-# swarm3d_controllers_base: guidance, consensus and the rendezvous algorithm.
-add_library(swarm3d_controllers_base STATIC guidance.cpp consensus.cpp rendezvous.cpp)
+# swarm3d_controllers_base: guidance with collision avoidance (ORCA), stations, consensus and the
+# rendezvous algorithm.
+add_library(swarm3d_controllers_base STATIC
+  orca.cpp avoidance.cpp guidance.cpp stations.cpp consensus.cpp rendezvous.cpp)
 target_link_libraries(swarm3d_controllers_base PUBLIC swarm3d::core)
 add_library(swarm3d::controllers_base ALIAS swarm3d_controllers_base)
 

@@ -18,6 +18,8 @@ constexpr double kOnVertexFraction = 0.3;
 constexpr double kWallClearance_m = 0.5;
 // points of the fixed covered-volume sample
 constexpr int kCoveredSamples = 2000;
+// two vehicles whose vertex points are this close hold stations about one point, m
+constexpr double kSamePoint_m = 0.5;
 
 const char* RuleName(SpreadRule r) { return r == SpreadRule::kExclusive ? "exclusive" : "literal"; }
 const char* SetName(VertexSet s) { return s == VertexSet::kInside ? "inside" : "covering"; }
@@ -33,7 +35,7 @@ SpreadAgent::SpreadAgent(const SpreadParams& params, TargetVertices targets)
 
 void SpreadAgent::Reset(const AgentContext& context) {
   context_ = context;
-  guidance_ = Guidance(context.profile, params_.guidance);
+  guidance_ = Guidance(context.profile, params_.guidance, context.avoidance, context.dt_s);
   rng_ = context.Stream();
   stage_ = SpreadStage::kConsensus;
   has_seed_ = false;
@@ -41,6 +43,8 @@ void SpreadAgent::Reset(const AgentContext& context) {
   yaw_rad_ = pitch_rad_ = 0.0;
   agreed_rounds_ = 0;
   vertex_ = {};
+  base_m_ = station_base_m_ = {};
+  station_ = kNoStation;
   goal_m_ = {};
   targets_.clear();
   has_claim_ = false;
@@ -62,7 +66,7 @@ Decision SpreadAgent::Step(const Observation& o) {
       yaw_rad_ = o.self.pose.yaw_rad;
       pitch_rad_ = o.self.pose.pitch_rad;
     }
-    goal_m_ = seed_m_;
+    base_m_ = goal_m_ = seed_m_;
     has_seed_ = true;
   }
   if (o.round_start) {
@@ -72,10 +76,11 @@ Decision SpreadAgent::Step(const Observation& o) {
     } else {
       SpreadRound(o, *out);
     }
+    TakeStation(o, *out);
     decision.broadcast = std::move(out);
   }
   bool arrived = false;
-  decision.command = guidance_.Steer(o.self, goal_m_, context_.dt_s, arrived);
+  decision.command = guidance_.Fly(o, goal_m_, arrived);
   decision.at_goal = arrived;
   return decision;
 }
@@ -119,7 +124,7 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
   // eq. cons2: move to the nearest vertex of the grid the current seed defines
   const Lattice lattice = CurrentLattice();
   vertex_ = lattice.Nearest(o.self.pose.position_m);
-  goal_m_ = Reachable(lattice.Position(vertex_));
+  base_m_ = Reachable(lattice.Position(vertex_));
   if (agreed_rounds_ >= params_.agreement_rounds) EnterSpreading(o);
 
   out.stage = stage_;
@@ -149,13 +154,34 @@ void SpreadAgent::EnterSpreading(const Observation& o) {
       vertex_ = v;
     }
   }
-  goal_m_ = Reachable(lattice.Position(vertex_));
+  base_m_ = Reachable(lattice.Position(vertex_));
   stage_ = SpreadStage::kRelocate;
 }
 
 Vec3 SpreadAgent::Reachable(const Vec3& p) const {
   // a vertex beyond a wall is flown to as near as the wall allows, so the vehicle arrives
   return context_.region.Clamp(p, context_.profile.radius_m + kWallClearance_m);
+}
+
+void SpreadAgent::TakeStation(const Observation& o, SpreadMessage& out) {
+  // a new point drops the old station; the senders about the same point say which are taken
+  if (Distance(base_m_, station_base_m_) > kSamePoint_m) station_ = kNoStation;
+  std::vector<StationClaim> others;
+  for (const Message& m : o.inbox) {
+    const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
+    if (p != nullptr && Distance(p->base_m, base_m_) <= kSamePoint_m) {
+      others.push_back({m.from.value, p->station});
+    }
+  }
+  station_ = AssignStation(context_.id.value, station_, others);
+  const double clearance_m = context_.profile.radius_m + kWallClearance_m;
+  const engine::Box allowed{context_.region.min + Vec3{1, 1, 1} * clearance_m,
+                            context_.region.max - Vec3{1, 1, 1} * clearance_m};
+  station_base_m_ = base_m_;
+  goal_m_ = StationPoint(base_m_, station_, guidance_.StationSpacing(),
+                         context_.profile.v_min_m_s <= 0.0, allowed);
+  out.base_m = base_m_;
+  out.station = station_;
 }
 
 bool SpreadAgent::Covered(const Vec3& q, const Vec3& self_m) const {
@@ -287,7 +313,7 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
       }
     }
   }
-  goal_m_ = Reachable(lattice.Position(vertex_));
+  base_m_ = Reachable(lattice.Position(vertex_));
 
   out.stage = stage_;
   out.seed_m = seed_m_;
@@ -544,9 +570,12 @@ AlgorithmInfo CoverageAlgorithmInfo() {
     TargetVertices targets = [vertex_set](const Lattice& lattice, const engine::Box& region) {
       return lattice.VerticesIn(region, vertex_set);
     };
-    // load-time warnings: connectivity of the grid, and enough vehicles for its vertices
+    // load-time checks: vehicles fit on the vertices; warnings: connectivity of the grid, and
+    // enough vehicles for its vertices
     const engine::WorldConfig& w = run.world;
     const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.region.Center()});
+    RequireSafeSpacing("grid", "the grid's vertices (sensing.range R_s sets their spacing)",
+                       probe.VertexSpacing(), w);
     const double ratio = w.comms.range_m / w.sensing.range_m;
     if (ratio < probe.RequiredCommRatio()) {
       std::fprintf(stderr,

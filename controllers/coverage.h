@@ -16,6 +16,7 @@
 #include "controllers/guidance.h"
 #include "controllers/lattice.h"
 #include "controllers/registry.h"
+#include "controllers/stations.h"
 
 namespace swarm3d::controllers {
 
@@ -63,6 +64,8 @@ struct SpreadMessage : MessagePayload {
   SpreadClaim claim;                 ///< its own claim made this round
   std::vector<SpreadClaim> relayed;  ///< claims it heard this round (two-hop information)
   bool heard_only_spreading = true;  ///< every sender it heard this round was spreading
+  Vec3 base_m;                       ///< the point it holds a station about (its vertex), m
+  int32_t station = kNoStation;      ///< its station about base_m (controllers/stations.h)
 };
 
 /// One vehicle's coverage/shape controller: consensus, (relocation), spreading.
@@ -92,6 +95,8 @@ class SpreadAgent : public Agent {
   /// Whether a claim made from vertex position q would have reached this agent (directly, or
   /// relayed by a sender it heard this round).
   bool Covered(const Vec3& q, const Vec3& self_m) const;
+  /// The station about base_m_ among the senders that hold the same point: the flying goal.
+  void TakeStation(const Observation& o, SpreadMessage& out);
 
   SpreadParams params_;
   TargetVertices targets_fn_;
@@ -104,7 +109,10 @@ class SpreadAgent : public Agent {
   double yaw_rad_ = 0.0, pitch_rad_ = 0.0;
   int agreed_rounds_ = 0;
   VertexIndex vertex_;
-  Vec3 goal_m_;
+  Vec3 base_m_;  ///< the vertex's flying point (off the walls)
+  int32_t station_ = kNoStation;
+  Vec3 station_base_m_;  ///< the point station_ is about
+  Vec3 goal_m_;  ///< the station about base_m_ it flies to
   std::set<uint64_t> targets_;  ///< VertexKeys of the target set, fixed once spreading
   bool has_claim_ = false;
   SpreadClaim claim_;

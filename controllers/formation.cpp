@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -325,6 +326,7 @@ FormationAgent::FormationAgent(std::shared_ptr<const FormationConfig> config,
 
 void FormationAgent::Reset(const AgentContext& context) {
   context_ = context;
+  avoidance_ = Avoidance(context.profile, context.avoidance, context.dt_s);
   rng_ = context.Stream();
   const auto n = static_cast<uint32_t>(config_->slots_m.size());
   // ṽ_i(0): own draw strictly inside (V_min, V_max), so the agreed v_0 can be caught up with
@@ -445,6 +447,8 @@ Decision FormationAgent::Step(const Observation& observation) {
   decision.command.speed_m_s = v;
   RatesFromTurn(u, self.pose.yaw_rad, self.pose.pitch_rad, decision.command.pitch_rate_rad_s,
                 decision.command.yaw_rate_rad_s);
+  // last, the vehicle's collision avoidance: the law's command unless another vehicle is in the way
+  decision.command = avoidance_.Filter(observation, decision.command);
 
   // chattering: bang-bang jumps of the commanded speed and turn
   if (started_) {
@@ -535,6 +539,15 @@ AlgorithmInfo FormationAlgorithmInfo() {
     eval.metrics_every = static_cast<uint64_t>(params.Int("metrics_every"));
     auto config = std::make_shared<const FormationConfig>(
         BuildFormationConfig(params, n, run.world.seed, run.world.trial));
+    // slots closer than two vehicles may come are a formation no vehicle can fly
+    double closest_m = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < config->slots_m.size(); ++i) {
+      for (size_t j = i + 1; j < config->slots_m.size(); ++j) {
+        closest_m = std::min(closest_m, engine::Distance(config->slots_m[i], config->slots_m[j]));
+      }
+    }
+    RequireSafeSpacing(params.Choice("configuration") == "list" ? "slots" : "spacing_m",
+                       "the formation's closest slots", closest_m, run.world);
     return std::make_unique<FormationAlgorithm>(std::move(config), law, eval,
                                                 params.Number("comm_period"));
   };

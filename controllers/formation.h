@@ -10,6 +10,7 @@
 
 #include "controllers/agent.h"
 #include "controllers/algorithm.h"
+#include "controllers/avoidance.h"
 #include "controllers/formation_config.h"
 #include "controllers/registry.h"
 
@@ -79,6 +80,7 @@ class FormationAgent : public Agent {
   std::shared_ptr<const FormationConfig> config_;
   FormationLawParams law_;
   AgentContext context_;
+  Avoidance avoidance_;
   engine::Rng rng_;
   Vec3 centre_m_;
   double yaw_rad_ = 0.0;

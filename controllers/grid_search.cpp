@@ -46,7 +46,7 @@ void SearchAgent::Reset(const AgentContext& context) {
   lattice_ = Lattice(config_.grid, context.sensing_range_m);
   current_ = {};
   goal_m_ = {};
-  guidance_ = Guidance(context.profile, config_.guidance);
+  guidance_ = Guidance(context.profile, config_.guidance, context.avoidance, context.dt_s);
   wall_margin_m_ = context.profile.radius_m + config_.guidance.arrival_tolerance_m;
   started_ = false;
   grid_fixed_ = false;
@@ -66,12 +66,12 @@ Decision SearchAgent::Step(const Observation& observation) {
 
   // arrival at the goal of the round that just ended, then the round's updates
   bool arrived = false;
-  decision.command = guidance_.Steer(observation.self, goal_m_, context_.dt_s, arrived);
+  decision.command = guidance_.Fly(observation, goal_m_, arrived);
   if (observation.round_start) {
     const Vec3 old_goal = goal_m_;
     StartRound(observation, arrived);
     if (!(goal_m_ == old_goal)) {
-      decision.command = guidance_.Steer(observation.self, goal_m_, context_.dt_s, arrived);
+      decision.command = guidance_.Fly(observation, goal_m_, arrived);
     }
     auto message = std::make_shared<SearchMessage>();
     message->grid_seed_m = grid_seed_m_;
@@ -437,6 +437,8 @@ SearchConfig SearchConfigFrom(const ParamSet& params, const RunContext& run) {
   }
   config.vertex_set =
       params.Choice("vertex_set") == "inside" ? VertexSet::kInside : VertexSet::kCovering;
+  RequireSafeSpacing("grid", "the grid's vertices (sensing.range R_s sets their spacing)",
+                     Lattice(config.grid, run.world.sensing.range_m).VertexSpacing(), run.world);
   config.consensus_rounds = static_cast<uint32_t>(params.Int("consensus_rounds"));
   config.guidance.arrival_tolerance_m = params.Number("arrival_tolerance_m");
   config.targets_total = run.targets_total;

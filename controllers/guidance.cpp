@@ -34,8 +34,9 @@ double TurnRate(double gain, double error_rad, double rate_max, double dt_s) {
 
 }  // namespace
 
-Guidance::Guidance(const engine::VehicleProfile& profile, const GuidanceParams& params)
-    : profile_(profile), params_(params) {
+Guidance::Guidance(const engine::VehicleProfile& profile, const GuidanceParams& params,
+                   const engine::AvoidanceConfig& avoidance, double dt_s)
+    : profile_(profile), params_(params), avoidance_(profile, avoidance, dt_s), dt_s_(dt_s) {
   if (profile_.v_min_m_s > 0.0) {
     // the tightest level turn at v_min bounds any flyable loiter circle
     const double turn_rate_max = std::min(profile_.r_max_rad_s, profile_.u_max_rad_s);
@@ -50,8 +51,39 @@ Guidance::Guidance(const engine::VehicleProfile& profile, const GuidanceParams& 
   }
 }
 
+Command Guidance::Fly(const Observation& o, const Vec3& goal_in_m, bool& arrived) const {
+  // a goal nearer a sensed wall than the vehicle can hold it (its radius and clearance, and, when
+  // it cannot stop, room for its horizontal loiter circle and a turn onto it) is held that far
+  // from the wall instead
+  Vec3 goal_m = goal_in_m;
+  if (avoidance_.enabled()) {
+    for (const engine::WallSighting& w : o.walls) {
+      const bool side_wall = std::abs(w.inward_normal.z) < 0.5;
+      const double keep_m =
+          profile_.radius_m + avoidance_.WallClearance() + (side_wall ? 2.0 * loiter_radius_m_ : 0.0);
+      const double goal_from_wall_m = w.distance_m + Dot(w.inward_normal, goal_m - o.self.pose.position_m);
+      if (goal_from_wall_m < keep_m) goal_m += w.inward_normal * (keep_m - goal_from_wall_m);
+    }
+  }
+  Vec3 intended_m_s;
+  const Command wanted = Steer(o.self, goal_m, dt_s_, arrived, &intended_m_s);
+  if (!avoidance_.enabled()) return wanted;
+  // a goal held by another vehicle counts as reached from a safety distance away
+  const double distance_m = Distance(o.self.pose.position_m, goal_m);
+  if (!arrived && distance_m <= arrival_radius_m_ + avoidance_.SafetyDistance()) {
+    const Vec3 to_goal = goal_m - o.self.pose.position_m;
+    for (const engine::ProximitySighting& s : o.proximity) {
+      if (Distance(s.relative_position_m, to_goal) < distance_m) {
+        arrived = true;
+        break;
+      }
+    }
+  }
+  return avoidance_.Filter(o, wanted, &intended_m_s, distance_m);
+}
+
 Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, double dt_s,
-                        bool& arrived) const {
+                        bool& arrived, Vec3* intended_velocity_m_s) const {
   const engine::VehicleProfile& pf = profile_;
   const engine::Pose& pose = self.pose;
   const Vec3 to_goal = goal_m - pose.position_m;
@@ -61,6 +93,9 @@ Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, do
   const bool can_hover = pf.v_min_m_s <= 0.0;
   const Vec3 heading = engine::Centreline(pose);
   arrived = distance_m <= arrival_radius_m_;
+  const double cruise_m_s = params_.cruise_speed_m_s > 0.0
+                                ? std::clamp(params_.cruise_speed_m_s, pf.v_min_m_s, pf.v_max_m_s)
+                                : pf.v_max_m_s;
 
   // the speed this tick may reach, whatever is wanted: |dv| ≤ a_max·dt inside [v_min, v_max]
   auto reachable = [&](double v_m_s) {
@@ -71,6 +106,7 @@ Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, do
 
   // a hovering vehicle close enough holds its heading and brakes to a stop
   if (can_hover && distance_m <= 0.5 * params_.arrival_tolerance_m) {
+    if (intended_velocity_m_s != nullptr) *intended_velocity_m_s = {};
     return {reachable(0.0), 0.0, 0.0};
   }
 
@@ -82,7 +118,7 @@ Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, do
     // straight at the goal; brake so it can stop there: v ≤ sqrt(2·a_max·d) and v ≤ d/dt
     if (bearing_defined) yaw_wanted_rad = std::atan2(to_goal.y, to_goal.x);
     pitch_wanted_rad = std::atan2(-to_goal.z, horizontal_m);
-    speed_wanted_m_s = std::min({pf.v_max_m_s, std::sqrt(2.0 * pf.a_max_m_s2 * distance_m),
+    speed_wanted_m_s = std::min({cruise_m_s, std::sqrt(2.0 * pf.a_max_m_s2 * distance_m),
                                  distance_m / dt_s});
   } else {
     // orbit vector field about the goal: radial far out, tangent on the loiter circle, outward
@@ -105,8 +141,9 @@ Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, do
     // climb or dive over the remaining horizontal run, at least one loiter radius (a helix)
     pitch_wanted_rad = std::atan2(-to_goal.z, std::max(horizontal_m - radius_m, radius_m));
     // slow to v_min by the loiter circle: v² ≤ v_min² + 2·a_max·(d − R)
-    speed_wanted_m_s = std::sqrt(pf.v_min_m_s * pf.v_min_m_s +
-                                 2.0 * pf.a_max_m_s2 * std::max(0.0, distance_m - radius_m));
+    speed_wanted_m_s = std::min(
+        cruise_m_s, std::sqrt(pf.v_min_m_s * pf.v_min_m_s +
+                              2.0 * pf.a_max_m_s2 * std::max(0.0, distance_m - radius_m)));
   }
   pitch_wanted_rad = Clamp(pitch_wanted_rad, -pf.pitch_limit_rad, pf.pitch_limit_rad);
 
@@ -133,6 +170,10 @@ Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, do
     speed_m_s = speed_wanted_m_s * Clamp((cos_off - cos_limit) / (1.0 - cos_limit), 0.0, 1.0);
   } else {
     speed_m_s = pf.v_min_m_s + (speed_wanted_m_s - pf.v_min_m_s) * std::max(0.0, cos_off);
+  }
+  if (intended_velocity_m_s != nullptr) {
+    *intended_velocity_m_s = engine::Centreline(yaw_wanted_rad, pitch_wanted_rad) *
+                             std::clamp(speed_wanted_m_s, pf.v_min_m_s, cruise_m_s);
   }
   return {reachable(speed_m_s), q, r};
 }

@@ -1,7 +1,11 @@
 // Guidance: flies a vehicle to a goal point under its limits — turn toward the goal at bounded
-// rates, slow down to arrive, loiter around the goal when the vehicle cannot stop (v_min > 0).
+// rates, slow down to arrive, loiter around the goal when the vehicle cannot stop (v_min > 0) —
+// and, last, passes the command through collision avoidance (controllers/avoidance.h).
 #pragma once
 
+#include "controllers/agent.h"
+#include "controllers/avoidance.h"
+#include "engine/proximity.h"
 #include "engine/types.h"
 #include "engine/vehicle_profile.h"
 
@@ -11,6 +15,7 @@ struct GuidanceParams {
   double arrival_tolerance_m = 0.5;  ///< within this of the goal counts as arrived
   double heading_gain = 2.0;         ///< turn rate per radian of heading error, 1/s
   double loiter_radius_m = 0.0;      ///< 0 = derived from v_min and the turn-rate limits
+  double cruise_speed_m_s = 0.0;     ///< fastest speed flown toward a goal; 0 = v_max
 };
 
 /// Arrival rule. A vehicle that can hover (v_min = 0) flies straight at the goal, turning in
@@ -25,12 +30,25 @@ struct GuidanceParams {
 class Guidance {
  public:
   Guidance() = default;
-  Guidance(const engine::VehicleProfile& profile, const GuidanceParams& params);
+  /// Guidance for one vehicle; avoidance configures the safety filter Fly applies last.
+  Guidance(const engine::VehicleProfile& profile, const GuidanceParams& params,
+           const engine::AvoidanceConfig& avoidance = {}, double dt_s = 0.01);
 
-  /// The command that flies `self` toward goal_m this tick; arrived is set when within tolerance
-  /// (for v_min > 0 vehicles: within tolerance of the loiter circle's reach of the goal).
+  /// What an agent calls every tick: Steer toward goal_m from the observed state, then the
+  /// collision-avoidance filter on the proximity sightings. arrived as for Steer, and also when
+  /// the goal is taken: within a safety distance of it with another vehicle sensed nearer to it
+  /// (two vehicles sent to one point never wait for each other).
+  engine::Command Fly(const Observation& observation, const engine::Vec3& goal_m,
+                      bool& arrived) const;
+
+  /// The command that flies `self` toward goal_m this tick, without avoidance; arrived is set
+  /// when within tolerance (for v_min > 0 vehicles: within tolerance of the loiter circle's
+  /// reach of the goal).
+  /// intended_velocity_m_s (optional) receives the velocity the command turns and accelerates
+  /// toward (the wanted heading at the wanted speed).
   engine::Command Steer(const engine::VehicleState& self, const engine::Vec3& goal_m,
-                        double dt_s, bool& arrived) const;
+                        double dt_s, bool& arrived,
+                        engine::Vec3* intended_velocity_m_s = nullptr) const;
 
   const GuidanceParams& params() const { return params_; }
   const engine::VehicleProfile& profile() const { return profile_; }
@@ -38,10 +56,18 @@ class Guidance {
   double LoiterRadius() const { return loiter_radius_m_; }
   /// Distance from the goal within which Steer reports arrival, m (see the arrival rule above).
   double ArrivalRadius() const { return arrival_radius_m_; }
+  const Avoidance& avoidance() const { return avoidance_; }
+  /// Spacing of the stations vehicles sent to one point hold about it (controllers/stations.h):
+  /// the safety distance plus the arrival tolerance, m.
+  double StationSpacing() const {
+    return avoidance_.SafetyDistance() + params_.arrival_tolerance_m;
+  }
 
  private:
   engine::VehicleProfile profile_;
   GuidanceParams params_;
+  Avoidance avoidance_;
+  double dt_s_ = 0.01;
   double loiter_radius_m_ = 0.0;
   double arrival_radius_m_ = GuidanceParams{}.arrival_tolerance_m;
 };

@@ -352,6 +352,15 @@ double Lattice::VolumetricQuotient() const {
 
 double Lattice::RequiredCommRatio() const { return FaceShellRadius(kind_); }
 
+double Lattice::VertexSpacing() const {
+  const VertexIndex v = Nearest(frame_.origin_m);
+  double spacing = std::numeric_limits<double>::infinity();
+  for (const VertexIndex& u : Neighbours(v, Neighbourhood::kIndex27)) {
+    spacing = std::min(spacing, engine::Distance(Position(u), Position(v)));
+  }
+  return spacing;
+}
+
 std::vector<GridTableRow> CompareGrids(const engine::Box& region, double sensing_range_m,
                                        VertexSet set) {
   const GridFrame frame{region.Center(), 0.0, 0.0};

@@ -55,6 +55,8 @@ class Lattice {
 
   /// Volume of one Voronoi cell / volume of the sphere of radius R_s.
   double VolumetricQuotient() const;
+  /// Distance between the two closest vertices, m.
+  double VertexSpacing() const;
   /// The smallest R_c/R_s for which neighbouring vertices (face-adjacent) are in range.
   double RequiredCommRatio() const;
   /// Number of neighbours of an interior vertex.

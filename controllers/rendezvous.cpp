@@ -10,9 +10,10 @@ namespace swarm3d::controllers {
 RendezvousAgent::RendezvousAgent(const RendezvousParams& params) : params_(params) {}
 
 void RendezvousAgent::Reset(const AgentContext& context) {
-  guidance_ = Guidance(context.profile, params_.guidance);
-  dt_s_ = context.dt_s;
-  estimate_m_ = {};
+  guidance_ = Guidance(context.profile, params_.guidance, context.avoidance, context.dt_s);
+  context_ = context;
+  estimate_m_ = goal_m_ = {};
+  station_ = kNoStation;
   has_estimate_ = false;
 }
 
@@ -20,7 +21,7 @@ Decision RendezvousAgent::Step(const Observation& observation) {
   Decision decision;
   // the estimate starts at the vehicle's own position
   if (!has_estimate_) {
-    estimate_m_ = observation.self.pose.position_m;
+    estimate_m_ = goal_m_ = observation.self.pose.position_m;
     has_estimate_ = true;
   }
   // eq. cons1: average own and neighbours' last-round estimates, then broadcast the result
@@ -28,11 +29,24 @@ Decision RendezvousAgent::Step(const Observation& observation) {
     const std::vector<Vec3> neighbours = FromInbox<RendezvousMessage>(
         observation.inbox, [](const RendezvousMessage& m) { return m.estimate_m; });
     estimate_m_ = ConsensusAverage(estimate_m_, neighbours);
-    decision.broadcast = std::make_shared<const RendezvousMessage>(estimate_m_);
+    // every vehicle meets at the same point: each holds its own station about it
+    std::vector<StationClaim> others;
+    for (const Message& m : observation.inbox) {
+      if (const auto* p = dynamic_cast<const RendezvousMessage*>(m.payload.get())) {
+        others.push_back({m.from.value, p->station});
+      }
+    }
+    station_ = AssignStation(context_.id.value, station_, others);
+    const double clearance_m = 2.0 * context_.profile.radius_m;
+    const engine::Box allowed{context_.region.min + Vec3{1, 1, 1} * clearance_m,
+                              context_.region.max - Vec3{1, 1, 1} * clearance_m};
+    goal_m_ = StationPoint(allowed.Clamp(estimate_m_), station_, guidance_.StationSpacing(),
+                           context_.profile.v_min_m_s <= 0.0, allowed);
+    decision.broadcast = std::make_shared<const RendezvousMessage>(estimate_m_, station_);
   }
-  // fly toward the estimate every tick
+  // fly toward the station every tick
   bool arrived = false;
-  decision.command = guidance_.Steer(observation.self, estimate_m_, dt_s_, arrived);
+  decision.command = guidance_.Fly(observation, goal_m_, arrived);
   decision.at_goal = arrived;
   return decision;
 }

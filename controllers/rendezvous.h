@@ -13,13 +13,16 @@
 #include "controllers/algorithm.h"
 #include "controllers/guidance.h"
 #include "controllers/registry.h"
+#include "controllers/stations.h"
 
 namespace swarm3d::controllers {
 
 /// What a rendezvous agent broadcasts each round.
 struct RendezvousMessage : MessagePayload {
-  explicit RendezvousMessage(const Vec3& estimate) : estimate_m(estimate) {}
+  explicit RendezvousMessage(const Vec3& estimate, int32_t station_index = kNoStation)
+      : estimate_m(estimate), station(station_index) {}
   Vec3 estimate_m;  ///< the sender's meeting-point estimate after its update this round
+  int32_t station = kNoStation;  ///< the station it holds about the meeting point
 };
 
 struct RendezvousParams {
@@ -44,8 +47,10 @@ class RendezvousAgent : public Agent {
  private:
   RendezvousParams params_;
   Guidance guidance_;
-  double dt_s_ = 0.01;
+  AgentContext context_;
   Vec3 estimate_m_;
+  int32_t station_ = kNoStation;
+  Vec3 goal_m_;  ///< its station about the estimate
   bool has_estimate_ = false;
 };
 

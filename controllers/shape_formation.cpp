@@ -170,6 +170,8 @@ AlgorithmInfo ShapeAlgorithmInfo() {
     // load-time remarks: connectivity, and how many vertices the shape has for the vehicles
     const engine::WorldConfig& w = run.world;
     const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.placement.box.Center()});
+    RequireSafeSpacing("grid", "the grid's vertices (sensing.range R_s sets their spacing)",
+                       probe.VertexSpacing(), w);
     const double ratio = w.comms.range_m / w.sensing.range_m;
     if (ratio < probe.RequiredCommRatio()) {
       std::fprintf(stderr,

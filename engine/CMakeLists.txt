@@ -6,6 +6,7 @@ add_library(swarm3d::core ALIAS swarm3d_core)
 # swarm3d_engine: the World on Bullet. Only world.cpp and vehicle.cpp include Bullet.
 add_library(swarm3d_engine STATIC
   comm_graph.cpp
+  proximity_sensor.cpp
   region.cpp
   targets.cpp
   vehicle.cpp

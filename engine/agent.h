@@ -6,6 +6,7 @@
 #include <memory>
 #include <span>
 
+#include "engine/proximity.h"
 #include "engine/rng.h"
 #include "engine/types.h"
 #include "engine/vehicle_profile.h"
@@ -38,6 +39,8 @@ struct Observation {
   VehicleState self;
   std::span<const Message> inbox;             ///< messages sent at the previous round boundary
   std::span<const TargetSighting> sightings;  ///< targets within R_s of this vehicle now
+  std::span<const ProximitySighting> proximity;  ///< other vehicles within proximity range now
+  std::span<const WallSighting> walls;           ///< region walls within proximity range now
 };
 
 /// What the agent asks for: a command every tick, a broadcast at round starts.
@@ -59,6 +62,7 @@ struct AgentContext {
   double dt_s = 0.01;
   uint64_t seed = 0;
   uint64_t trial = 0;
+  AvoidanceConfig avoidance;  ///< the collision avoidance its guidance applies
   /// this agent's own random stream, derived from (seed, trial, vehicle id)
   Rng Stream() const {
     return Rng(seed, trial, StreamKind::kAgent, id.value);

@@ -30,6 +30,8 @@ class Clock {
   bool round_start() const { return round_ticks_ == 0; }
   /// True when the last completed tick ended a round.
   bool round_ended() const { return round_ended_; }
+  /// Arrival rounds that ended by their timeout, not because every agent arrived.
+  uint64_t timeouts() const { return timeouts_; }
   /// Length of a periodic round, or the arrival timeout, in ticks.
   uint64_t limit_ticks() const { return limit_ticks_; }
 
@@ -39,6 +41,7 @@ class Clock {
     ++round_ticks_;
     const bool timed_out = round_ticks_ >= limit_ticks_;
     round_ended_ = kind_ == RoundRule::Kind::kArrival ? (all_at_goal || timed_out) : timed_out;
+    if (kind_ == RoundRule::Kind::kArrival && timed_out && !all_at_goal) ++timeouts_;
     if (round_ended_) {
       ++round_;
       round_ticks_ = 0;
@@ -60,6 +63,7 @@ class Clock {
   uint64_t tick_ = 0;
   uint64_t round_ = 0;
   uint64_t round_ticks_ = 0;
+  uint64_t timeouts_ = 0;
   bool round_ended_ = false;
 };
 

@@ -19,6 +19,7 @@ enum class StreamKind : uint64_t {
   kFailures = 5,   ///< random vehicle failures
   kScenario = 6,   ///< scenario-level draws (e.g. random formation configurations)
   kEvaluator = 7,  ///< metric sampling (e.g. covered-volume points)
+  kProximity = 8,  ///< proximity-sensor noise
 };
 
 /// SplitMix64 step: a good 64-bit mixer used to expand seeds.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -35,7 +36,12 @@ struct Snapshot {
   std::vector<TargetState> targets;    ///< in id order
   /// communication links (i < j) of the last round's graph
   std::vector<std::pair<uint32_t, uint32_t>> links;
-  uint64_t collisions = 0;  ///< vehicle–vehicle contact onsets so far
+  uint64_t collisions = 0;     ///< vehicle–vehicle contact onsets so far
+  uint64_t wall_contacts = 0;  ///< vehicle–wall contact onsets so far
+  /// smallest distance between two vehicle surfaces so far (over pairs within proximity range;
+  /// +∞ while no pair has been that close), m
+  double min_separation_m = std::numeric_limits<double>::infinity();
+  uint64_t round_timeouts = 0;  ///< arrival rounds that ended by their timeout so far
 };
 
 }  // namespace swarm3d::engine

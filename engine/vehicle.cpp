@@ -166,9 +166,11 @@ std::vector<Pose> PlaceVehicles(const WorldConfig& config) {
   }
 
   // headings: yaw uniform in (−π, π] or fixed; pitch 0
-  for (Pose& pose : poses) {
-    pose.yaw_rad = pc.random_heading ? kPi - 2.0 * kPi * rng.Uniform() : WrapAngle(pc.yaw_rad);
-    pose.pitch_rad = 0.0;
+  const bool listed = pc.kind == PlacementConfig::Kind::kList && pc.headings_rad.size() == n;
+  for (uint32_t i = 0; i < n; ++i) {
+    const double yaw = listed ? pc.headings_rad[i] : pc.yaw_rad;
+    poses[i].yaw_rad = pc.random_heading ? kPi - 2.0 * kPi * rng.Uniform() : WrapAngle(yaw);
+    poses[i].pitch_rad = 0.0;
   }
   return poses;
 }

@@ -13,6 +13,7 @@
 
 #include "engine/clock.h"
 #include "engine/comm_graph.h"
+#include "engine/proximity_sensor.h"
 #include "engine/region.h"
 #include "engine/rng.h"
 #include "engine/targets.h"
@@ -61,6 +62,7 @@ struct World::Impl {
   // the stages of a tick, in order
   void ApplyFailures();
   void Sense();
+  void SenseProximity();
   void Communicate();
   void Decide(std::span<Agent* const> agents);
   void Actuate();
@@ -117,6 +119,12 @@ struct World::Impl {
   std::vector<TargetSighting> sightings;
   std::vector<uint32_t> sighting_offsets;
 
+  // proximity: every vehicle's sightings of the others and the walls, and their velocities
+  ProximitySensor proximity;
+  std::vector<Vec3> velocities;
+  // wall contacts: the faces each vehicle touches (bit f for face f), for contact onsets
+  std::vector<uint8_t> wall_touch;
+
   // contacts: candidate pairs within r_i + r_j + slop, and the pairs in contact (i < j, sorted)
   double contact_slop_m = 0.0;
   CommGraph near_pairs;
@@ -135,6 +143,13 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules)
       sphere(static_cast<btScalar>(config.profile.radius_m)),
       targets(config.targets, config.region, config.seed, config.trial),
       comms_rng(config.seed, config.trial, StreamKind::kComms, 0),
+      proximity(config.region,
+                config.sensing.proximity_range_m > 0.0
+                    ? config.sensing.proximity_range_m
+                    : DefaultProximityRange(config.profile, config.avoidance.separation_margin_m),
+                config.sensing.proximity_noise_m,
+                std::max(1.0, 4.0 * config.profile.v_max_m_s * config.dt_s), config.seed,
+                config.trial),
       failures_rng(config.seed, config.trial, StreamKind::kFailures, 0) {
   dynamics.setGravity(btVector3(0, 0, 0));
 
@@ -170,6 +185,8 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules)
   comm_skin_m = std::max(0.1 * config.comms.range_m, 4.0 * config.profile.v_max_m_s * config.dt_s);
   contact_slop_m = std::max(0.2 * config.profile.radius_m, 2.0 * config.profile.v_max_m_s * config.dt_s);
 
+  velocities.assign(n, Vec3{});
+  wall_touch.assign(n, 0);
   alive.assign(n, 1);
   at_goal.assign(n, 0);
   done.assign(n, 0);
@@ -241,6 +258,14 @@ void World::Impl::Sense() {
   }
 }
 
+void World::Impl::SenseProximity() {
+  proximity.Sense(positions, velocities, alive, config.profile.radius_m);
+  for (uint32_t i = 0; i < observations.size(); ++i) {
+    observations[i].proximity = proximity.Vehicles(i);
+    observations[i].walls = proximity.Walls(i);
+  }
+}
+
 void World::Impl::Communicate() {
   // the graph among live vehicles at this round start
   graph.Update(positions, alive, config.comms.range_m, comm_skin_m, &snapshot.links);
@@ -303,9 +328,12 @@ void World::Impl::StepPhysics() {
 }
 
 void World::Impl::ReadBack() {
+  const double inv_dt = 1.0 / config.dt_s;
   for (uint32_t i = 0; i < vehicles.size(); ++i) {
     vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
-    positions[i] = snapshot.vehicles[i].pose.position_m;
+    const Vec3 p = snapshot.vehicles[i].pose.position_m;
+    velocities[i] = (p - positions[i]) * inv_dt;
+    positions[i] = p;
   }
 }
 
@@ -393,6 +421,29 @@ void World::Impl::DetectContacts() {
     }
   }
   std::swap(contacts_now, contacts_before);
+
+  // the smallest gap between two vehicle surfaces so far, over the pairs the proximity sensor
+  // found this tick (every pair closer than its range)
+  snapshot.min_separation_m =
+      std::min(snapshot.min_separation_m, proximity.SmallestGap(positions, config.profile.radius_m));
+
+  // wall contacts: a vehicle touches a face when its centre is within a radius of it, and stays
+  // in contact until it is a slop away, so a vehicle pressed against a wall counts once
+  const Box& box = config.region;
+  const double r = config.profile.radius_m;
+  for (uint32_t i = 0; i < positions.size(); ++i) {
+    const Vec3& p = positions[i];
+    const double faces[6] = {p.x - box.min.x, box.max.x - p.x, p.y - box.min.y,
+                             box.max.y - p.y, p.z - box.min.z, box.max.z - p.z};
+    uint8_t touch = 0;
+    for (int f = 0; f < 6; ++f) {
+      const bool was = (wall_touch[i] >> f) & 1u;
+      const bool now = faces[f] < r + 1e-6;
+      if (now && !was) ++snapshot.wall_contacts;
+      if (now || (was && faces[f] < r + contact_slop_m)) touch |= static_cast<uint8_t>(1u << f);
+    }
+    wall_touch[i] = touch;
+  }
 }
 
 void World::Impl::MoveTargets() { targets.Move(config.dt_s); }
@@ -401,6 +452,7 @@ void World::Impl::Record() {
   bool all_at_goal = true;
   for (uint32_t i = 0; i < alive.size(); ++i) all_at_goal = all_at_goal && (!alive[i] || at_goal[i]);
   clock.EndTick(all_at_goal);
+  snapshot.round_timeouts = clock.timeouts();
   snapshot.tick = clock.tick();
   snapshot.time_s = clock.time_s();
   snapshot.round = clock.round();
@@ -421,6 +473,7 @@ void World::Tick(std::span<Agent* const> agents) {
   const double end_time_s = static_cast<double>(w.clock.tick() + 1) * w.config.dt_s;
   w.ApplyFailures();
   w.Sense();
+  w.SenseProximity();
   if (w.clock.round_start()) w.Communicate();
   w.Decide(agents);
   w.Actuate();

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/proximity.h"
 #include "engine/types.h"
 #include "engine/vehicle_profile.h"
 
@@ -18,6 +19,7 @@ struct PlacementConfig {
   double min_spacing_m = 0.0;        ///< kUniformBox: redraw a point closer than this to another
   bool random_heading = true;        ///< yaw uniform in (−π, π]; pitch 0
   double yaw_rad = 0.0;              ///< used when random_heading is false
+  std::vector<double> headings_rad;  ///< kList, random_heading false: one yaw per vehicle, or empty
 };
 
 /// A failure of one vehicle at a given time: it stops moving and broadcasting.
@@ -43,6 +45,9 @@ enum class DetectMode { kAlongPath, kAtVertices };
 struct SensingConfig {
   double range_m = 10.0;  ///< R_s
   DetectMode detect = DetectMode::kAlongPath;
+  /// other vehicles and walls within this are sensed every tick; 0 = DefaultProximityRange
+  double proximity_range_m = 0.0;
+  double proximity_noise_m = 0.0;  ///< σ of each sighting component (m, and m/s for velocity)
 };
 
 /// Targets: static (sparse uniform, clustered or listed), moving (thesis ch. 5), intruders.
@@ -73,10 +78,12 @@ struct WorldConfig {
   uint32_t vehicle_count = 10;
   VehicleProfile profile;
   PlacementConfig placement;
-  bool physical_collisions = false;  ///< vehicle–vehicle contacts resolved (true) or only counted
+  bool physical_collisions = true;  ///< vehicle–vehicle contacts resolved (true) or only counted
   CommsConfig comms;
   SensingConfig sensing;
   TargetsConfig targets;
+  /// the onboard collision avoidance every agent's guidance applies (the World only passes it on)
+  AvoidanceConfig avoidance;
 };
 
 }  // namespace swarm3d::engine

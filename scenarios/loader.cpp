@@ -17,11 +17,12 @@
 //   vehicles.v_max, .a_max                number > 0 (m/s, m/s²)       the profile's
 //   vehicles.q_max, .r_max, .u_max        number > 0 rad/s             the profile's
 //   vehicles.pitch_limit                  number in (0, π/2] rad       the profile's
-//   vehicles.physical_collisions          bool                         false
+//   vehicles.physical_collisions          bool                         true
 //   vehicles.placement.kind               uniform | list               list when positions given
 //   vehicles.placement.box.min, .max      [x, y, z] inside the region  the region less a radius
 //   vehicles.placement.positions          [[x, y, z], ...], count long (kind list)
-//   vehicles.placement.min_spacing        number >= 0 m                0
+//   vehicles.placement.min_spacing        number >= the safety distance 2·radius + separation_margin
+//                                                                      the safety distance
 //   vehicles.placement.heading            random | yaw in rad          random
 //   comms.range                           number > 0 m (R_c)           100
 //   comms.loss                            number in [0, 1]             0
@@ -30,6 +31,12 @@
 //   comms.failures.random_max             integer in [0, count]        0
 //   sensing.range                         number > 0 m (R_s)           10
 //   sensing.detect                        along_path | at_vertices     along_path
+//   sensing.proximity_range               number > 0 m, >= the safety distance
+//                                                                      2·v_max·τ + safety distance
+//   sensing.proximity_noise               number >= 0 (σ, m and m/s)   0
+//   guidance.avoidance                    bool (onboard collision avoidance)   true
+//   guidance.separation_margin            number >= 0 m (gap kept between surfaces)   0.3
+//   guidance.time_horizon                 number > 0 s (ORCA's τ)      per profile (AvoidanceHorizon)
 //   targets.static.count                  integer >= 0                 0 (or the list length)
 //   targets.static.layout                 uniform | clustered | list   list when positions given
 //   targets.static.clusters               integer >= 1                 1
@@ -476,6 +483,15 @@ std::vector<Vec3> LoadPositions(const Section& s, const std::string& key,
   return positions;
 }
 
+void LoadGuidance(const Section& root, engine::WorldConfig& world) {
+  const Section s = root.Child("guidance", {"avoidance", "separation_margin", "time_horizon"});
+  engine::AvoidanceConfig& a = world.avoidance;
+  a.enabled = s.Bool("avoidance", true);
+  a.separation_margin_m = s.Number("separation_margin", a.separation_margin_m, NonNegative());
+  a.time_horizon_s = s.Has("time_horizon") ? s.Number("time_horizon", 1.0, Positive()) : 0.0;
+}
+
+// the vehicles need the guidance's separation margin: LoadGuidance runs first
 void LoadVehicles(const Section& root, engine::WorldConfig& world) {
   const Section s = root.Child(
       "vehicles", {"count", "profile", "radius", "mass", "v_min", "v_max", "q_max", "r_max",
@@ -507,7 +523,8 @@ void LoadVehicles(const Section& root, engine::WorldConfig& world) {
                          Short(2.0 * profile.radius_m) + " m)");
   }
   world.profile = profile;
-  world.physical_collisions = s.Bool("physical_collisions", false);
+  const double safety_m = 2.0 * profile.radius_m + world.avoidance.separation_margin_m;
+  world.physical_collisions = s.Bool("physical_collisions", true);
 
   // placement
   const Section p =
@@ -534,10 +551,12 @@ void LoadVehicles(const Section& root, engine::WorldConfig& world) {
     }
     for (size_t i = 0; i < listed; ++i) {
       for (size_t j = i + 1; j < listed; ++j) {
-        if (engine::Distance(placement.positions_m[i], placement.positions_m[j]) <
-            2.0 * profile.radius_m) {
-          root.ctx().Warn(p.PathOf("positions") + ": vehicles " + std::to_string(i) + " and " +
-                          std::to_string(j) + " overlap at the start");
+        const double d = engine::Distance(placement.positions_m[i], placement.positions_m[j]);
+        if (d < safety_m) {
+          p.Fail("positions", "vehicles " + std::to_string(i) + " and " + std::to_string(j) +
+                                  " start " + Short(d) + " m apart, closer than the safety "
+                                  "distance 2·radius + guidance.separation_margin = " +
+                                  Short(safety_m) + " m");
         }
       }
     }
@@ -561,7 +580,12 @@ void LoadVehicles(const Section& root, engine::WorldConfig& world) {
                "the placement box must lie inside the region");
       }
     }
-    placement.min_spacing_m = p.Number("min_spacing", 0.0, NonNegative());
+    placement.min_spacing_m = p.Number("min_spacing", safety_m, NonNegative());
+    if (placement.min_spacing_m < safety_m) {
+      p.Fail("min_spacing", "must be at least the safety distance 2·radius + "
+                            "guidance.separation_margin = " + Short(safety_m) + " m" +
+                                Got(p.Value("min_spacing")));
+    }
     // random sequential packing in 3D jams near 38 % volume fraction; warn well before
     const double volume = placement.box.Volume();
     const double spheres = world.vehicle_count * 0.5235987755982988 *
@@ -611,8 +635,20 @@ void LoadComms(const Section& root, engine::WorldConfig& world) {
 }
 
 void LoadSensing(const Section& root, engine::WorldConfig& world) {
-  const Section s = root.Child("sensing", {"range", "detect"});
+  const Section s =
+      root.Child("sensing", {"range", "detect", "proximity_range", "proximity_noise"});
   world.sensing.range_m = s.Number("range", 10.0, Positive());
+  const double safety_m = 2.0 * world.profile.radius_m + world.avoidance.separation_margin_m;
+  world.sensing.proximity_range_m = s.Number(
+      "proximity_range",
+      engine::DefaultProximityRange(world.profile, world.avoidance.separation_margin_m),
+      Positive());
+  if (world.sensing.proximity_range_m < safety_m) {
+    s.Fail("proximity_range", "must be at least the safety distance 2·radius + "
+                              "guidance.separation_margin = " + Short(safety_m) + " m" +
+                                  Got(s.Value("proximity_range")));
+  }
+  world.sensing.proximity_noise_m = s.Number("proximity_noise", 0.0, NonNegative());
   world.sensing.detect = s.Choice("detect", "along_path", {"along_path", "at_vertices"}) ==
                                  "along_path"
                              ? engine::DetectMode::kAlongPath
@@ -789,8 +825,9 @@ Scenario LoadTree(const Context& ctx, const YAML::Node& doc,
   Scenario scenario;
   YAML::Mark top;  // line 1
   const Section root(ctx, doc, "", top,
-                     {"name", "seed", "trial", "dt", "region", "wall_thickness", "vehicles",
-                      "comms", "sensing", "targets", "algorithm", "stop", "output", "render"});
+                     {"name", "seed", "trial", "dt", "region", "wall_thickness", "guidance",
+                      "vehicles", "comms", "sensing", "targets", "algorithm", "stop", "output",
+                      "render"});
   std::string stem = std::filesystem::path(ctx.file).stem().string();
   if (!IsSafeName(stem)) stem = scenario.name;
   scenario.name = root.String("name", stem);
@@ -804,6 +841,7 @@ Scenario LoadTree(const Context& ctx, const YAML::Node& doc,
   world.dt_s = root.Number("dt", 0.01, {0.0, 1.0, true, false});
   world.region = LoadRegion(root);
   world.wall_thickness_m = root.Number("wall_thickness", 1.0, Positive());
+  LoadGuidance(root, world);
   LoadVehicles(root, world);
   LoadComms(root, world);
   LoadSensing(root, world);

@@ -140,6 +140,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     context.dt_s = config.dt_s;
     context.seed = config.seed;
     context.trial = config.trial;
+    context.avoidance = config.avoidance;
     owned.back()->Reset(context);
     agents.push_back(owned.back().get());
   }
@@ -218,6 +219,12 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   result.wall_time_s = SecondsSince(wall_start);
   result.state_hash = world.StateHash();
 
+  // no two vehicles ever within proximity range: the range less two radii bounds the gap
+  const double no_pair_m =
+      (config.sensing.proximity_range_m > 0.0
+           ? config.sensing.proximity_range_m
+           : engine::DefaultProximityRange(config.profile, config.avoidance.separation_margin_m)) -
+      2.0 * config.profile.radius_m;
   // summary.json: the common keys of DESIGN.md, then the algorithm's
   result.summary = {
       {"scenario", scenario.name},
@@ -230,6 +237,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       {"wall_time_s", result.wall_time_s},
       {"path_length_m", path_length_m},
       {"collisions", static_cast<int64_t>(end.collisions)},
+      {"wall_contacts", static_cast<int64_t>(end.wall_contacts)},
+      {"min_separation_m", std::isfinite(end.min_separation_m) ? end.min_separation_m : no_pair_m},
+      {"round_timeouts", static_cast<int64_t>(end.round_timeouts)},
       {"stop_reason", result.stop_reason},
   };
   for (auto& entry : algorithm->Summarize()) result.summary.push_back(std::move(entry));

@@ -13,6 +13,13 @@ swarm3d_add_test(lattice_test SOURCES controllers/lattice_test.cpp LIBS swarm3d:
 swarm3d_add_test(guidance_test
   SOURCES controllers/guidance_test.cpp ${PROJECT_SOURCE_DIR}/engine/vehicle_profile.cpp
   LIBS swarm3d::controllers_base)
+swarm3d_add_test(orca_test SOURCES controllers/orca_test.cpp LIBS swarm3d::controllers_base)
+swarm3d_add_test(avoidance_test
+  SOURCES controllers/avoidance_test.cpp ${PROJECT_SOURCE_DIR}/engine/vehicle_profile.cpp
+  LIBS swarm3d::controllers_base)
+swarm3d_add_test(stations_test SOURCES controllers/stations_test.cpp LIBS swarm3d::controllers_base)
+swarm3d_add_test(avoidance_encounter_test SOURCES controllers/avoidance_encounter_test.cpp
+  LIBS swarm3d::controllers_base swarm3d::engine)
 swarm3d_add_test(consensus_test SOURCES controllers/consensus_test.cpp LIBS swarm3d::controllers_base)
 swarm3d_add_test(rendezvous_test SOURCES controllers/rendezvous_test.cpp LIBS swarm3d::controllers_base)
 swarm3d_add_test(registry_test SOURCES controllers/registry_test.cpp LIBS swarm3d::controllers)

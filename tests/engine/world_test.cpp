@@ -322,7 +322,8 @@ TEST(World, MessageLossRateMatchesItsProbability) {
 }
 
 TEST(World, AFailedVehicleStopsAndFallsSilent) {
-  WorldConfig c = ListWorld({{0, 0, 0}, {1, 1, 0}, {2, 0, 0}}, *FindProfile("quadrotor"));
+  // far enough apart that no live vehicle reaches (and pushes) the failed one
+  WorldConfig c = ListWorld({{0, 0, 0}, {10, 10, 0}, {20, 0, 0}}, *FindProfile("quadrotor"));
   c.comms.failures.at = {{VehicleId{1}, 0.5}};
   World world(c, kEveryTick);
   int heard_from_1_after = 0;

@@ -76,7 +76,8 @@ TEST(Runner, SummaryStartsWithTheCommonKeysInOrder) {
   const RunResult r = RunScenario(Rendezvous({"stop.max_rounds=2", "seed=5", "trial=2"}));
   const std::vector<std::string> keys = {"scenario", "seed", "trial", "version", "success",
                                          "rounds", "sim_time_s", "wall_time_s", "path_length_m",
-                                         "collisions", "stop_reason"};
+                                         "collisions", "wall_contacts", "min_separation_m",
+                                         "round_timeouts", "stop_reason"};
   ASSERT_GT(r.summary.size(), keys.size());
   for (size_t i = 0; i < keys.size(); ++i) EXPECT_EQ(r.summary[i].first, keys[i]);
   EXPECT_EQ(std::get<std::string>(At(r.summary, "scenario")), "rendezvous");
@@ -111,7 +112,7 @@ TEST(Runner, ReportsProgress) {
 // to the engine, guidance or rendezvous that is meant to change trajectories): run
 // `SWARM3D_SOURCE_DIR=$PWD build/<dir>/tests/runner_test --gtest_filter=*Golden*`, copy the
 // printed hash here, and say why in the commit.
-constexpr uint64_t kGoldenRendezvousHash = 0xa55c81aef0435426ull;
+constexpr uint64_t kGoldenRendezvousHash = 0xed5e4fc6db226dc4ull;
 
 TEST(RunnerDeterminism, SameScenarioSameRowsAndHashAndGolden) {
   const RunResult a = RunScenario(Rendezvous());

@@ -1,0 +1,267 @@
+#include "controllers/avoidance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "controllers/params.h"
+
+namespace swarm3d::controllers {
+
+using engine::Command;
+using engine::Vec3;
+
+namespace {
+
+// the heading turns toward the safe velocity at this rate per radian of error, 1/s
+constexpr double kTurnGain = 3.0;
+// a safe velocity slower than this share of v_max gives no direction worth turning to
+constexpr double kDirectionFloor = 0.05;
+// the filter leaves a command alone when the safe velocity is this close to the wanted one, m/s
+constexpr double kUnchanged_m_s = 1e-9;
+// a vehicle that can hover strays from the safe velocity by about this share of its radius
+// while it turns onto it
+constexpr double kHoverSlack = 0.5;
+// share of the wanted speed turned to the right of a vehicle on the wanted path
+constexpr double kRightOfWay = 0.5;
+// walls are avoided over this many avoidance horizons (nothing reciprocates)
+constexpr double kWallHorizons = 2.0;
+// two vehicles already inside each other's safety distance part within this share of the
+// horizon (RVO2 parts them within one of its 0.25 s steps; one 0.01 s tick would ask for speeds
+// no vehicle has, and a crowd would freeze in the least-violation fallback)
+constexpr double kPartingHorizons = 0.2;
+
+double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+
+// proportional on the error, saturating at rate_max, never stepping past the error in one tick
+double TurnRate(double error_rad, double rate_max, double dt_s) {
+  const double limit = std::min(rate_max, std::abs(error_rad) / dt_s);
+  return Clamp(kTurnGain * error_rad, -limit, limit);
+}
+
+}  // namespace
+
+void RequireSafeSpacing(const std::string& key, const std::string& what, double spacing_m,
+                        const engine::WorldConfig& world) {
+  const double safety_m = 2.0 * world.profile.radius_m + world.avoidance.separation_margin_m;
+  if (spacing_m >= safety_m) return;
+  char message[256];
+  std::snprintf(message, sizeof message,
+                "%s are %.3g m apart, closer than the safety distance 2·radius + "
+                "guidance.separation_margin = %.3g m",
+                what.c_str(), spacing_m, safety_m);
+  throw ParamError(key, message);
+}
+
+Avoidance::Avoidance(const engine::VehicleProfile& profile, const engine::AvoidanceConfig& config,
+                     double dt_s)
+    : profile_(profile),
+      config_(config),
+      dt_s_(dt_s),
+      horizon_s_(config.time_horizon_s > 0.0 ? config.time_horizon_s
+                                              : engine::AvoidanceHorizon(profile)),
+      // a vehicle that cannot stop strays from the safe velocity by about its tightest turn
+      // while it turns onto it (the tracking error of non-holonomic ORCA)
+      slack_m_(profile.v_min_m_s > 0.0
+                   ? profile.v_min_m_s / std::min(profile.r_max_rad_s, profile.u_max_rad_s)
+                   : kHoverSlack * profile.radius_m) {}
+
+Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred,
+                           double goal_distance_m) const {
+  // ORCA alone brakes two vehicles that meet exactly head on to a standstill a safety distance
+  // apart; the rule of the road breaks the tie: a vehicle on the wanted path within the horizon
+  // turns the wanted velocity to the right (z up). Both do it, so they pass each other. A vehicle
+  // at or beyond the goal is not passed: the vehicle stops short of it instead.
+  const double speed = Norm(preferred);
+  if (speed <= 1e-9) return preferred;
+  const Vec3 along = preferred / speed;
+  Vec3 bias;
+  for (const engine::ProximitySighting& s : o.proximity) {
+    const Vec3& p = s.relative_position_m;
+    const double ahead_m = Dot(p, along);
+    const double combined_m = profile_.radius_m + s.radius_m + config_.separation_margin_m + slack_m_;
+    if (ahead_m <= 0.0 || ahead_m > combined_m + 2.0 * speed * horizon_s_) continue;
+    if (ahead_m + combined_m >= goal_distance_m) continue;
+    if (Norm(p - along * ahead_m) >= combined_m) continue;
+    // to the right with z up; climbing or diving straight, to the right of +x
+    Vec3 right = Cross(along, Vec3{0, 0, 1});
+    if (SquaredNorm(right) < 1e-6) right = Cross(along, Vec3{1, 0, 0});
+    right = engine::Normalized(right);
+    bias += right * (kRightOfWay * speed);
+  }
+  return preferred + bias;
+}
+
+void Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) const {
+  planes_.clear();
+  // walls are static: the vehicle takes all of it, keeping radius + half the margin (and its
+  // tracking slack) off the face
+  for (const engine::WallSighting& w : o.walls) {
+    const double clearance_m = profile_.radius_m + WallClearance();
+    const double room_m = w.distance_m - clearance_m;
+    // ⟨n, v⟩ ≥ −room/τ: approach the wall no faster than it can be reached within the horizon
+    // inside the clearance already: back off within the parting time
+    const double limit_m_s = room_m >= 0.0 ? -room_m / (kWallHorizons * horizon_s_)
+                                           : -room_m / std::max(dt_s_, kPartingHorizons * horizon_s_);
+    planes_.push_back({w.inward_normal * limit_m_s, w.inward_normal});
+  }
+  // other vehicles: reciprocal, each takes half of the avoidance (ORCA)
+  for (const engine::ProximitySighting& s : o.proximity) {
+    const double combined_m = profile_.radius_m + s.radius_m + config_.separation_margin_m + slack_m_;
+    const Vec3 other_velocity = velocity_m_s + s.relative_velocity_m_s;
+    planes_.push_back(OrcaHalfSpace(s.relative_position_m, velocity_m_s, other_velocity,
+                                    combined_m, horizon_s_,
+                                    std::max(dt_s_, kPartingHorizons * horizon_s_), 0.5));
+  }
+}
+
+void Avoidance::TurnToward(const engine::Pose& pose, const Vec3& direction, Command& command) const {
+  double yaw_rad = pose.yaw_rad, pitch_rad = pose.pitch_rad;
+  engine::HeadingAngles(direction, yaw_rad, pitch_rad);
+  // a (nearly) vertical direction keeps the yaw, whose bearing it does not define; a pitch
+  // beyond the vehicle's limit is flown at the limit
+  if (std::hypot(direction.x, direction.y) <= 0.05) yaw_rad = pose.yaw_rad;
+  pitch_rad = Clamp(pitch_rad, -profile_.pitch_limit_rad, profile_.pitch_limit_rad);
+  double q = TurnRate(pitch_rad - pose.pitch_rad, profile_.q_max_rad_s, dt_s_);
+  double r = TurnRate(engine::WrapAngle(yaw_rad - pose.yaw_rad), profile_.r_max_rad_s, dt_s_);
+  // |u| = sqrt(q² + cos²θ·r²) ≤ u_max (thesis eq. 4)
+  const double cos_pitch = std::cos(pose.pitch_rad);
+  const double u = std::sqrt(q * q + cos_pitch * cos_pitch * r * r);
+  if (u > profile_.u_max_rad_s) {
+    q *= profile_.u_max_rad_s / u * (1.0 - 1e-12);
+    r *= profile_.u_max_rad_s / u * (1.0 - 1e-12);
+  }
+  command.pitch_rate_rad_s = q;
+  command.yaw_rate_rad_s = r;
+}
+
+double Avoidance::SpeedAlong(const Vec3& heading, double speed_now_m_s, double wanted_m_s,
+                             size_t hard) const {
+  // the speeds this tick can reach: |Δv| ≤ a_max·dt inside [v_min, v_max]
+  const double dv = profile_.a_max_m_s2 * dt_s_;
+  const double lo = Clamp(speed_now_m_s - dv, profile_.v_min_m_s, profile_.v_max_m_s);
+  const double hi = Clamp(speed_now_m_s + dv, profile_.v_min_m_s, profile_.v_max_m_s);
+  // each plane bounds s·⟨n, c⟩ ≥ ⟨n, point⟩: an interval of permitted speeds along c, first of
+  // the hard planes (walls), then of all
+  auto permitted = [&](size_t count, double& low, double& high) {
+    low = lo;
+    high = hi;
+    for (size_t k = 0; k < count; ++k) {
+      const OrcaPlane& plane = planes_[k];
+      const double a = Dot(plane.normal, heading);
+      const double b = Dot(plane.normal, plane.point);
+      if (std::abs(a) <= 1e-12) {
+        if (b > 0.0) low = std::numeric_limits<double>::infinity();  // no speed along c helps
+      } else if (a > 0.0) {
+        low = std::max(low, b / a);
+      } else {
+        high = std::min(high, b / a);
+      }
+    }
+    return low <= high;
+  };
+  double low = lo, high = hi;
+  if (permitted(planes_.size(), low, high)) return Clamp(wanted_m_s, low, high);
+  // no reachable speed keeps every plane: the vehicle cannot yet fly the safe velocity along its
+  // heading. It takes the reachable speed nearest the safe velocity's component along it while
+  // the turn brings the heading round (the tracking lag of non-holonomic ORCA), within what the
+  // walls permit; when even they cannot be kept, the reachable speed that breaks them least
+  if (permitted(hard, low, high)) return Clamp(wanted_m_s, low, high);
+  auto worst = [&](double s) {
+    double v = -std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < hard; ++k) {
+      v = std::max(v, Dot(planes_[k].normal, planes_[k].point) - s * Dot(planes_[k].normal, heading));
+    }
+    return v;
+  };
+  // the worst violation is convex and piecewise linear in s: its minimum is at an end of the
+  // interval or where two planes' violations cross
+  double best_s = lo, best_v = worst(lo);
+  auto consider = [&](double s) {
+    if (!(s >= lo && s <= hi)) return;
+    const double v = worst(s);
+    if (v < best_v) {
+      best_s = s;
+      best_v = v;
+    }
+  };
+  consider(hi);
+  for (size_t i = 0; i < hard; ++i) {
+    for (size_t j = i + 1; j < hard; ++j) {
+      const double ai = Dot(planes_[i].normal, heading), aj = Dot(planes_[j].normal, heading);
+      if (std::abs(ai - aj) <= 1e-12) continue;
+      consider((Dot(planes_[i].normal, planes_[i].point) - Dot(planes_[j].normal, planes_[j].point)) /
+               (ai - aj));
+    }
+  }
+  return best_s;
+}
+
+Command Avoidance::Filter(const Observation& o, const Command& desired,
+                          const Vec3* intended_m_s, double goal_distance_m) const {
+  if (!config_.enabled || (o.proximity.empty() && o.walls.empty())) return desired;
+  const engine::Pose& pose = o.self.pose;
+  const Vec3 heading = engine::Centreline(pose);
+  const Vec3 velocity = heading * o.self.speed_m_s;
+
+  // the velocity the wanted command aims at: the heading it turns to at the speed it heads for
+  // (the next tick's velocity alone, a turn and an acceleration limit away from the aim, would
+  // shrink under every projection and never get there)
+  Vec3 aim;
+  if (intended_m_s != nullptr) {
+    aim = *intended_m_s;
+  } else {
+    engine::Pose next = pose;
+    next.yaw_rad += desired.yaw_rate_rad_s * dt_s_;
+    next.pitch_rad += desired.pitch_rate_rad_s * dt_s_;
+    aim = engine::Centreline(next) *
+          Clamp(desired.speed_m_s, profile_.v_min_m_s, profile_.v_max_m_s);
+  }
+  const Vec3 preferred = RightOfWay(o, aim, goal_distance_m);
+
+  // the permitted velocity nearest it (ORCA)
+  BuildPlanes(o, velocity);
+  bool feasible = false;
+  Vec3 safe = SolveOrca(planes_, profile_.v_max_m_s, preferred, &feasible, o.walls.size());
+  if (feasible && SquaredNorm(safe - preferred) <= kUnchanged_m_s * kUnchanged_m_s) {
+    // the aim is safe; so must the wanted command be on its way there (a turn toward a safe aim
+    // can sweep the heading through a wall or a vehicle): its speed along the heading it turns to
+    // is kept within what the planes permit
+    engine::Pose next = pose;
+    next.yaw_rad += desired.yaw_rate_rad_s * dt_s_;
+    next.pitch_rad += desired.pitch_rate_rad_s * dt_s_;
+    Command command = desired;
+    command.speed_m_s = SpeedAlong(engine::Centreline(next), o.self.speed_m_s, desired.speed_m_s,
+                                   o.walls.size());
+    return command;
+  }
+  // a vehicle that cannot stop, wanting to turn back through another's side, would fly on beside
+  // it for ever (each keeps the other from turning): it turns back the other way round instead
+  if (profile_.v_min_m_s > 0.0 && Dot(preferred, heading) < 0.0) {
+    const Vec3 along = heading * Dot(preferred, heading);
+    const Vec3 mirrored = along - (preferred - along);
+    bool mirrored_feasible = false;
+    const Vec3 other = SolveOrca(planes_, profile_.v_max_m_s, mirrored, &mirrored_feasible, o.walls.size());
+    if (SquaredNorm(other - mirrored) + 1e-12 < SquaredNorm(safe - preferred)) {
+      safe = other;
+      feasible = mirrored_feasible;
+    }
+  }
+
+  // fly it: turn toward it, and take the permitted speed along the heading this tick gives
+  Command command = desired;
+  const double safe_speed = Norm(safe);
+  if (safe_speed > kDirectionFloor * profile_.v_max_m_s) {
+    TurnToward(pose, safe / safe_speed, command);
+  }
+  engine::Pose turned = pose;
+  turned.yaw_rad += command.yaw_rate_rad_s * dt_s_;
+  turned.pitch_rad += command.pitch_rate_rad_s * dt_s_;
+  const Vec3 turned_heading = engine::Centreline(turned);
+  command.speed_m_s =
+      SpeedAlong(turned_heading, o.self.speed_m_s, Dot(safe, turned_heading), o.walls.size());
+  return command;
+}
+
+}  // namespace swarm3d::controllers

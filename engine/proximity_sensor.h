@@ -1,0 +1,56 @@
+// Every vehicle's proximity sensor: the other vehicles (failed ones too — they are still
+// bodies) and the region walls within a short range, relative to the vehicle, every tick, with
+// optional Gaussian noise from its own seeded stream. Also what the run learns from the same
+// pairs: the smallest gap between two vehicle surfaces.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/comm_graph.h"
+#include "engine/proximity.h"
+#include "engine/rng.h"
+#include "engine/types.h"
+
+namespace swarm3d::engine {
+
+class ProximitySensor {
+ public:
+  /// range_m: sensing range; noise_m: σ of each component of a sighting's relative position (m)
+  /// and velocity (m/s), 0 = exact; skin_m: Verlet skin of the neighbour lists.
+  ProximitySensor(const Box& region, double range_m, double noise_m, double skin_m, uint64_t seed,
+                  uint64_t trial);
+
+  /// Senses for every vehicle i with sensing[i] != 0 (others get nothing): every vehicle j ≠ i
+  /// within range (in id order) and every wall within range (−x, +x, −y, +y, −z, +z).
+  void Sense(std::span<const Vec3> positions, std::span<const Vec3> velocities,
+             std::span<const uint8_t> sensing, double radius_m);
+
+  std::span<const ProximitySighting> Vehicles(uint32_t i) const {
+    return {vehicles_.data() + vehicle_offsets_[i], vehicles_.data() + vehicle_offsets_[i + 1]};
+  }
+  std::span<const WallSighting> Walls(uint32_t i) const {
+    return {walls_.data() + wall_offsets_[i], walls_.data() + wall_offsets_[i + 1]};
+  }
+
+  /// The smallest centre distance, minus 2·radius_m, of the pairs found by the last Sense at
+  /// positions (after the physics step); +∞ when no pair was within range.
+  double SmallestGap(std::span<const Vec3> positions, double radius_m) const;
+
+  double range_m() const { return range_m_; }
+
+ private:
+  Box region_;
+  double range_m_;
+  double noise_m_;
+  double skin_m_;
+  Rng noise_rng_;
+  CommGraph pairs_;  // every pair of vehicles within range
+  std::vector<ProximitySighting> vehicles_;
+  std::vector<uint32_t> vehicle_offsets_;
+  std::vector<WallSighting> walls_;
+  std::vector<uint32_t> wall_offsets_;
+};
+
+}  // namespace swarm3d::engine

@@ -1,0 +1,130 @@
+// The avoidance filter with hand-built observations, no simulator: it leaves a free command
+// alone, turns and slows for a vehicle in the way, keeps off a wall, and never exceeds a limit.
+#include "controllers/avoidance.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "engine/rng.h"
+
+namespace swarm3d::controllers {
+namespace {
+
+using engine::Command;
+using engine::ProximitySighting;
+using engine::Vec3;
+using engine::VehicleProfile;
+using engine::WallSighting;
+
+constexpr double kDt = 0.01;
+constexpr double kEps = 1e-9;
+
+const VehicleProfile& Profile(const std::string& name) { return *engine::FindProfile(name); }
+
+Avoidance Filter(const std::string& profile) {
+  return Avoidance(Profile(profile), engine::AvoidanceConfig{}, kDt);
+}
+
+// a vehicle at the origin heading +x at speed v
+Observation Flying(double speed_m_s, const std::vector<ProximitySighting>& others,
+                   const std::vector<WallSighting>& walls = {}) {
+  static std::vector<ProximitySighting> o;
+  static std::vector<WallSighting> w;
+  o = others;
+  w = walls;
+  Observation obs;
+  obs.self.speed_m_s = speed_m_s;
+  obs.proximity = o;
+  obs.walls = w;
+  return obs;
+}
+
+TEST(AvoidanceTest, LeavesACommandAloneWithNobodyNear) {
+  const Avoidance a = Filter("quadrotor");
+  const Command wanted{5.0, 0.2, -0.3};
+  const Command c = a.Filter(Flying(5.0, {}), wanted);
+  EXPECT_EQ(c.speed_m_s, wanted.speed_m_s);
+  EXPECT_EQ(c.pitch_rate_rad_s, wanted.pitch_rate_rad_s);
+  EXPECT_EQ(c.yaw_rate_rad_s, wanted.yaw_rate_rad_s);
+  // a vehicle far off to the side, flying parallel, constrains nothing either
+  const Command d = a.Filter(Flying(5.0, {{{0, 12, 0}, {0, 0, 0}, 0.3}}), wanted);
+  EXPECT_EQ(d.speed_m_s, wanted.speed_m_s);
+  EXPECT_EQ(d.yaw_rate_rad_s, wanted.yaw_rate_rad_s);
+}
+
+TEST(AvoidanceTest, OffSwitchPassesEverythingThrough) {
+  engine::AvoidanceConfig off;
+  off.enabled = false;
+  const Avoidance a(Profile("quadrotor"), off, kDt);
+  const Command wanted{5.0, 0.0, 0.0};
+  // head on, 2 m apart, closing at 10 m/s: still untouched
+  const Command c = a.Filter(Flying(5.0, {{{2, 0, 0}, {-10, 0, 0}, 0.3}}), wanted);
+  EXPECT_EQ(c.speed_m_s, 5.0);
+  EXPECT_EQ(c.yaw_rate_rad_s, 0.0);
+}
+
+TEST(AvoidanceTest, HeadOnTurnsRightWithoutSpeedingUp) {
+  const Avoidance a = Filter("quadrotor");
+  // another quadrotor 6 m ahead, coming at us at 5 m/s: closing at 10 m/s
+  const Command c = a.Filter(Flying(5.0, {{{6, 0, 0}, {-10, 0, 0}, 0.3}}), Command{5.0, 0, 0});
+  EXPECT_LT(c.yaw_rate_rad_s, 0.0);  // right, with z up, is a negative yaw rate
+  EXPECT_LT(c.speed_m_s, 5.0);
+}
+
+TEST(AvoidanceTest, BacksOffAWallAheadAndNotAWallBehind) {
+  const Avoidance a = Filter("quadrotor");
+  // a wall 1.5 m ahead (normal −x into the region): slow down
+  const Command ahead = a.Filter(Flying(5.0, {}, {{{-1, 0, 0}, 1.5}}), Command{5.0, 0, 0});
+  EXPECT_LT(ahead.speed_m_s, 5.0);
+  // the same wall behind: nothing to do
+  const Command behind = a.Filter(Flying(5.0, {}, {{{1, 0, 0}, 1.5}}), Command{5.0, 0, 0});
+  EXPECT_EQ(behind.speed_m_s, 5.0);
+}
+
+TEST(AvoidanceTest, NeverExceedsTheProfileLimits) {
+  engine::Rng rng(11);
+  for (const std::string name : {"quadrotor", "fixed_wing", "hovering_auv", "torpedo_auv"}) {
+    const VehicleProfile& pf = Profile(name);
+    const Avoidance a = Filter(name);
+    for (int k = 0; k < 3000; ++k) {
+      std::vector<ProximitySighting> others;
+      const int n = static_cast<int>(rng.UniformInt(6));
+      for (int i = 0; i < n; ++i) {
+        others.push_back({rng.UnitSphere() * rng.Uniform(0.2, 12.0),
+                          rng.UnitSphere() * rng.Uniform(0.0, 2.0 * pf.v_max_m_s), pf.radius_m});
+      }
+      std::vector<WallSighting> walls;
+      if (rng.Uniform() < 0.3) walls.push_back({rng.UnitSphere(), rng.Uniform(-0.5, 5.0)});
+      const double speed = rng.Uniform(pf.v_min_m_s, pf.v_max_m_s);
+      Observation o = Flying(speed, others, walls);
+      o.self.pose.pitch_rad = rng.Uniform(-pf.pitch_limit_rad, pf.pitch_limit_rad);
+      o.self.pose.yaw_rad = rng.Uniform(-3.0, 3.0);
+      // a wanted command within the limits (guidance's job), which the filter must keep within them
+      const double dv = pf.a_max_m_s2 * kDt;
+      const double wanted_speed = std::clamp(speed + rng.Uniform(-dv, dv), pf.v_min_m_s, pf.v_max_m_s);
+      const Command wanted{wanted_speed, 0.0, 0.0};
+      const Command c = a.Filter(o, wanted);
+      ASSERT_GE(c.speed_m_s, pf.v_min_m_s - kEps) << name;
+      ASSERT_LE(c.speed_m_s, pf.v_max_m_s + kEps) << name;
+      ASSERT_LE(std::abs(c.speed_m_s - speed), pf.a_max_m_s2 * kDt + kEps) << name;
+      ASSERT_LE(std::abs(c.pitch_rate_rad_s), pf.q_max_rad_s + kEps) << name;
+      ASSERT_LE(std::abs(c.yaw_rate_rad_s), pf.r_max_rad_s + kEps) << name;
+      const double cp = std::cos(o.self.pose.pitch_rad);
+      ASSERT_LE(std::hypot(c.pitch_rate_rad_s, cp * c.yaw_rate_rad_s), pf.u_max_rad_s + kEps) << name;
+    }
+  }
+}
+
+TEST(RequireSafeSpacingTest, RefusesPointsCloserThanTwoVehicles) {
+  engine::WorldConfig w;
+  w.profile = Profile("quadrotor");  // radius 0.3, margin 0.3: safety distance 0.9 m
+  EXPECT_NO_THROW(RequireSafeSpacing("spacing_m", "slots", 0.9, w));
+  EXPECT_THROW(RequireSafeSpacing("spacing_m", "slots", 0.8, w), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace swarm3d::controllers
