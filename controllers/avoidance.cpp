@@ -25,6 +25,10 @@ constexpr double kUnchanged_m_s = 1e-9;
 constexpr double kHoverSlack = 0.5;
 // share of the wanted speed turned to the right of a vehicle on the wanted path
 constexpr double kRightOfWay = 0.5;
+// a vehicle is in the way when it flies at least this share of v_max, and not within
+// acos(kSameWayCos) of this one's direction (oncoming or crossing, not overtaken)
+constexpr double kOncomingFloor = 0.1;
+constexpr double kSameWayCos = 0.5;
 // walls are avoided over this many avoidance horizons (nothing reciprocates)
 constexpr double kWallHorizons = 2.0;
 // two vehicles already inside each other's safety distance part within this share of the
@@ -67,12 +71,14 @@ Avoidance::Avoidance(const engine::VehicleProfile& profile, const engine::Avoida
                    ? profile.v_min_m_s / std::min(profile.r_max_rad_s, profile.u_max_rad_s)
                    : kHoverSlack * profile.radius_m) {}
 
-Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred,
+Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred, const Vec3& velocity_m_s,
                            double goal_distance_m) const {
   // ORCA alone brakes two vehicles that meet exactly head on to a standstill a safety distance
-  // apart; the rule of the road breaks the tie: a vehicle on the wanted path within the horizon
-  // turns the wanted velocity to the right (z up). Both do it, so they pass each other. A vehicle
-  // at or beyond the goal is not passed: the vehicle stops short of it instead.
+  // apart (and two crossing at right angles in the middle); the rule of the road breaks the tie:
+  // a moving vehicle, oncoming or crossing, on the wanted path within the horizon turns the
+  // wanted velocity to the right (z up). Both do it, so they pass each other. Only for moving
+  // vehicles short of the goal: ORCA's own geometry already steers round standing ones, and a
+  // bias there makes a vehicle circle its neighbour.
   const double speed = Norm(preferred);
   if (speed <= 1e-9) return preferred;
   const Vec3 along = preferred / speed;
@@ -83,6 +89,12 @@ Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred,
     const double combined_m = profile_.radius_m + s.radius_m + config_.separation_margin_m + slack_m_;
     if (ahead_m <= 0.0 || ahead_m > combined_m + 2.0 * speed * horizon_s_) continue;
     if (ahead_m + combined_m >= goal_distance_m) continue;
+    const Vec3 other_velocity = velocity_m_s + s.relative_velocity_m_s;
+    const double other_speed = Norm(other_velocity);
+    if (other_speed < kOncomingFloor * profile_.v_max_m_s ||
+        Dot(other_velocity, along) > kSameWayCos * other_speed) {
+      continue;
+    }
     if (Norm(p - along * ahead_m) >= combined_m) continue;
     // to the right with z up; climbing or diving straight, to the right of +x
     Vec3 right = Cross(along, Vec3{0, 0, 1});
@@ -93,7 +105,7 @@ Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred,
   return preferred + bias;
 }
 
-void Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) const {
+size_t Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) const {
   planes_.clear();
   // walls are static: the vehicle takes all of it, keeping radius + half the margin (and its
   // tracking slack) off the face
@@ -106,14 +118,23 @@ void Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) cons
                                            : -room_m / std::max(dt_s_, kPartingHorizons * horizon_s_);
     planes_.push_back({w.inward_normal * limit_m_s, w.inward_normal});
   }
-  // other vehicles: reciprocal, each takes half of the avoidance (ORCA)
-  for (const engine::ProximitySighting& s : o.proximity) {
-    const double combined_m = profile_.radius_m + s.radius_m + config_.separation_margin_m + slack_m_;
-    const Vec3 other_velocity = velocity_m_s + s.relative_velocity_m_s;
-    planes_.push_back(OrcaHalfSpace(s.relative_position_m, velocity_m_s, other_velocity,
-                                    combined_m, horizon_s_,
-                                    std::max(dt_s_, kPartingHorizons * horizon_s_), 0.5));
+  // other vehicles: reciprocal, each takes half of the avoidance (ORCA); those already closer
+  // than the keep-out distance first, hard like the walls, then the others
+  size_t hard = planes_.size();
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const engine::ProximitySighting& s : o.proximity) {
+      const double combined_m =
+          profile_.radius_m + s.radius_m + config_.separation_margin_m + slack_m_;
+      const bool too_close = SquaredNorm(s.relative_position_m) < combined_m * combined_m;
+      if (too_close != (pass == 0)) continue;
+      const Vec3 other_velocity = velocity_m_s + s.relative_velocity_m_s;
+      planes_.push_back(OrcaHalfSpace(s.relative_position_m, velocity_m_s, other_velocity,
+                                      combined_m, horizon_s_,
+                                      std::max(dt_s_, kPartingHorizons * horizon_s_), 0.5));
+    }
+    if (pass == 0) hard = planes_.size();
   }
+  return hard;
 }
 
 void Avoidance::TurnToward(const engine::Pose& pose, const Vec3& direction, Command& command) const {
@@ -166,7 +187,8 @@ double Avoidance::SpeedAlong(const Vec3& heading, double speed_now_m_s, double w
   // no reachable speed keeps every plane: the vehicle cannot yet fly the safe velocity along its
   // heading. It takes the reachable speed nearest the safe velocity's component along it while
   // the turn brings the heading round (the tracking lag of non-holonomic ORCA), within what the
-  // walls permit; when even they cannot be kept, the reachable speed that breaks them least
+  // hard planes permit (walls, and vehicles already closer than the keep-out distance); when
+  // even they cannot be kept, the reachable speed that breaks them least
   if (permitted(hard, low, high)) return Clamp(wanted_m_s, low, high);
   auto worst = [&](double s) {
     double v = -std::numeric_limits<double>::infinity();
@@ -218,12 +240,12 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
     aim = engine::Centreline(next) *
           Clamp(desired.speed_m_s, profile_.v_min_m_s, profile_.v_max_m_s);
   }
-  const Vec3 preferred = RightOfWay(o, aim, goal_distance_m);
+  const Vec3 preferred = RightOfWay(o, aim, velocity, goal_distance_m);
 
   // the permitted velocity nearest it (ORCA)
-  BuildPlanes(o, velocity);
+  const size_t hard = BuildPlanes(o, velocity);
   bool feasible = false;
-  Vec3 safe = SolveOrca(planes_, profile_.v_max_m_s, preferred, &feasible, o.walls.size());
+  Vec3 safe = SolveOrca(planes_, profile_.v_max_m_s, preferred, &feasible, hard);
   if (feasible && SquaredNorm(safe - preferred) <= kUnchanged_m_s * kUnchanged_m_s) {
     // the aim is safe; so must the wanted command be on its way there (a turn toward a safe aim
     // can sweep the heading through a wall or a vehicle): its speed along the heading it turns to
@@ -233,7 +255,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
     next.pitch_rad += desired.pitch_rate_rad_s * dt_s_;
     Command command = desired;
     command.speed_m_s = SpeedAlong(engine::Centreline(next), o.self.speed_m_s, desired.speed_m_s,
-                                   o.walls.size());
+                                   hard);
     return command;
   }
   // a vehicle that cannot stop, wanting to turn back through another's side, would fly on beside
@@ -242,7 +264,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
     const Vec3 along = heading * Dot(preferred, heading);
     const Vec3 mirrored = along - (preferred - along);
     bool mirrored_feasible = false;
-    const Vec3 other = SolveOrca(planes_, profile_.v_max_m_s, mirrored, &mirrored_feasible, o.walls.size());
+    const Vec3 other = SolveOrca(planes_, profile_.v_max_m_s, mirrored, &mirrored_feasible, hard);
     if (SquaredNorm(other - mirrored) + 1e-12 < SquaredNorm(safe - preferred)) {
       safe = other;
       feasible = mirrored_feasible;
@@ -260,7 +282,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
   turned.pitch_rad += command.pitch_rate_rad_s * dt_s_;
   const Vec3 turned_heading = engine::Centreline(turned);
   command.speed_m_s =
-      SpeedAlong(turned_heading, o.self.speed_m_s, Dot(safe, turned_heading), o.walls.size());
+      SpeedAlong(turned_heading, o.self.speed_m_s, Dot(safe, turned_heading), hard);
   return command;
 }
 

@@ -45,6 +45,9 @@ class Avoidance {
   /// Centre-to-centre distance kept from another vehicle of the same size: 2·radius + margin, m.
   double SafetyDistance() const { return 2.0 * profile_.radius_m + config_.separation_margin_m; }
   double time_horizon_s() const { return horizon_s_; }
+  /// Centre distance the filter keeps from another vehicle of the same size: the safety distance
+  /// plus the tracking slack, m.
+  double KeepOutDistance() const { return SafetyDistance() + slack_m_; }
   /// Gap kept between the vehicle's surface and a wall, m.
   double WallClearance() const { return 0.5 * config_.separation_margin_m + slack_m_; }
   bool enabled() const { return config_.enabled; }
@@ -53,14 +56,15 @@ class Avoidance {
   /// The wanted velocity turned right for vehicles on its path short of the goal (breaks
   /// head-on symmetry).
   engine::Vec3 RightOfWay(const Observation& observation, const engine::Vec3& preferred,
-                          double goal_distance_m) const;
-  /// The ORCA half-spaces of every sighting, nearest first.
-  void BuildPlanes(const Observation& observation, const engine::Vec3& velocity_m_s) const;
+                          const engine::Vec3& velocity_m_s, double goal_distance_m) const;
+  /// The ORCA half-spaces of every wall and vehicle sighted: first the hard ones (walls, and
+  /// vehicles already within the keep-out distance), whose count it returns.
+  size_t BuildPlanes(const Observation& observation, const engine::Vec3& velocity_m_s) const;
   /// Rates that turn the heading toward direction, within the rate limits.
   void TurnToward(const engine::Pose& pose, const engine::Vec3& direction,
                   engine::Command& command) const;
   /// The reachable speed along heading nearest wanted_m_s that keeps every plane, or, when none
-  /// does, that keeps the first `hard` planes (walls), or else the slowest reachable speed.
+  /// does, that keeps the first `hard` planes, or else that breaks them least.
   double SpeedAlong(const engine::Vec3& heading, double speed_now_m_s, double wanted_m_s,
                     size_t hard) const;
 

@@ -173,13 +173,20 @@ void SpreadAgent::TakeStation(const Observation& o, SpreadMessage& out) {
       others.push_back({m.from.value, p->station});
     }
   }
-  station_ = AssignStation(context_.id.value, station_, others);
   const double clearance_m = context_.profile.radius_m + kWallClearance_m;
   const engine::Box allowed{context_.region.min + Vec3{1, 1, 1} * clearance_m,
                             context_.region.max - Vec3{1, 1, 1} * clearance_m};
+  const double spacing_m = guidance_.StationSpacing();
+  const bool can_hover = context_.profile.v_min_m_s <= 0.0;
+  if (!others.empty()) {
+    station_ = AssignStation(context_.id.value, station_, others);
+  } else if (station_ == kNoStation) {
+    // nobody said they hold this point (while the grids still move, nobody can): the first
+    // station no vehicle the proximity sensor sees is on
+    station_ = FreeStation(o, base_m_, spacing_m, can_hover, allowed, guidance_.avoidance().SafetyDistance());
+  }
   station_base_m_ = base_m_;
-  goal_m_ = StationPoint(base_m_, station_, guidance_.StationSpacing(),
-                         context_.profile.v_min_m_s <= 0.0, allowed);
+  goal_m_ = StationPoint(base_m_, station_, spacing_m, can_hover, allowed);
   out.base_m = base_m_;
   out.station = station_;
 }

@@ -84,6 +84,8 @@ class SpreadAgent : public Agent {
   Lattice CurrentLattice() const;
   /// The vertex the agent is at or flying to (valid in kRelocate and kSpread).
   VertexIndex vertex() const { return vertex_; }
+  /// The point it flies to now: its station about its vertex.
+  const Vec3& goal_m() const { return goal_m_; }
   bool has_seed() const { return has_seed_; }
 
  private:

@@ -68,17 +68,24 @@ Command Guidance::Fly(const Observation& o, const Vec3& goal_in_m, bool& arrived
   Vec3 intended_m_s;
   const Command wanted = Steer(o.self, goal_m, dt_s_, arrived, &intended_m_s);
   if (!avoidance_.enabled()) return wanted;
-  // a goal held by another vehicle counts as reached from a safety distance away
+  // a goal another vehicle sits on (within the safety distance of it) cannot be reached: it
+  // counts as reached from a safety distance beyond that vehicle
   const double distance_m = Distance(o.self.pose.position_m, goal_m);
-  if (!arrived && distance_m <= arrival_radius_m_ + avoidance_.SafetyDistance()) {
+  const double keep_out_m = avoidance_.SafetyDistance();
+  if (!arrived && distance_m <= arrival_radius_m_ + 2.0 * keep_out_m) {
     const Vec3 to_goal = goal_m - o.self.pose.position_m;
     for (const engine::ProximitySighting& s : o.proximity) {
-      if (Distance(s.relative_position_m, to_goal) < distance_m) {
+      if (Distance(s.relative_position_m, to_goal) < keep_out_m) {
         arrived = true;
         break;
       }
     }
   }
+  // aim to be there within the avoidance horizon, no faster: near a goal behind another vehicle
+  // a fast aim makes the permitted velocity a fast orbit round it instead of a slow approach
+  const double aim_m_s = Norm(intended_m_s);
+  const double approach_m_s = distance_m / avoidance_.time_horizon_s();
+  if (aim_m_s > approach_m_s && aim_m_s > 0.0) intended_m_s *= approach_m_s / aim_m_s;
   return avoidance_.Filter(o, wanted, &intended_m_s, distance_m);
 }
 

@@ -58,9 +58,10 @@ class Guidance {
   double ArrivalRadius() const { return arrival_radius_m_; }
   const Avoidance& avoidance() const { return avoidance_; }
   /// Spacing of the stations vehicles sent to one point hold about it (controllers/stations.h):
-  /// the safety distance plus the arrival tolerance, m.
+  /// wide enough for a vehicle to pass between two held stations (twice the distance avoidance
+  /// keeps), plus the arrival tolerance, m. Closer stations would wall a vehicle in.
   double StationSpacing() const {
-    return avoidance_.SafetyDistance() + params_.arrival_tolerance_m;
+    return 2.0 * avoidance_.KeepOutDistance() + params_.arrival_tolerance_m;
   }
 
  private:

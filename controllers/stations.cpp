@@ -65,6 +65,20 @@ Vec3 StationPoint(const Vec3& base_m, int32_t index, double spacing_m, bool can_
   return base_m;
 }
 
+int32_t FreeStation(const engine::Observation& o, const Vec3& base_m, double spacing_m,
+                    bool can_hover, const engine::Box& allowed, double keep_out_m) {
+  constexpr int32_t kTried = 64;
+  for (int32_t k = 0; k < kTried; ++k) {
+    const Vec3 station = StationPoint(base_m, k, spacing_m, can_hover, allowed);
+    const Vec3 from_self = station - o.self.pose.position_m;
+    const bool taken = std::any_of(o.proximity.begin(), o.proximity.end(), [&](const auto& s) {
+      return Distance(s.relative_position_m, from_self) < keep_out_m;
+    });
+    if (!taken) return k;
+  }
+  return 0;
+}
+
 int32_t AssignStation(uint32_t self_id, int32_t held, std::span<const StationClaim> others) {
   if (others.empty()) return 0;
   // every holder, self included, in id order (a holder heard twice counts once)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 
+#include "engine/agent.h"
 #include "engine/types.h"
 
 namespace swarm3d::controllers {
@@ -27,6 +28,12 @@ struct StationClaim {
 /// of the same point finds the same stations near a wall.
 engine::Vec3 StationPoint(const engine::Vec3& base_m, int32_t index, double spacing_m,
                           bool can_hover, const engine::Box& allowed);
+
+/// The lowest station about base_m whose point no sighted vehicle is within keep_out_m of (what
+/// a vehicle that has heard of no other holder sees for itself).
+int32_t FreeStation(const engine::Observation& observation, const engine::Vec3& base_m,
+                    double spacing_m, bool can_hover, const engine::Box& allowed,
+                    double keep_out_m);
 
 /// This vehicle's station among the holders of one point. Alone there it takes station 0. Else,
 /// in id order, each holder keeps the station it holds unless a lower id holds it too; the
