@@ -13,3 +13,7 @@ endif()
 # bench_batch: trials per second of `swarm3d batch` on the coverage scenario, 1 and 2 jobs
 add_executable(bench_batch bench_batch.cpp)
 target_link_libraries(bench_batch PRIVATE swarm3d::scenarios swarm3d_options)
+
+# bench_avoidance: World::Tick with collision avoidance on, off, and without proximity sensing
+add_executable(bench_avoidance bench_avoidance.cpp)
+target_link_libraries(bench_avoidance PRIVATE swarm3d::engine swarm3d::controllers_base swarm3d_options)

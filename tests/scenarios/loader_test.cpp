@@ -249,6 +249,50 @@ TEST(LoaderErrors, CrossChecks) {
             "output folder) (got ../escape)");
 }
 
+TEST(Loader, VehiclesArePhysicalAndAvoidByDefault) {
+  const Scenario s = LoadScenarioString("", "scenarios/x.yaml", {});
+  EXPECT_TRUE(s.world.physical_collisions);
+  EXPECT_TRUE(s.world.avoidance.enabled);
+  EXPECT_DOUBLE_EQ(s.world.avoidance.separation_margin_m, 0.3);
+  // a quadrotor's safety distance 2·0.3 + 0.3 is the default spacing of a uniform placement,
+  // and the proximity range is derived from the profile
+  EXPECT_DOUBLE_EQ(s.world.placement.min_spacing_m, 0.9);
+  EXPECT_DOUBLE_EQ(s.world.sensing.proximity_range_m,
+                   engine::DefaultProximityRange(s.world.profile, 0.3));
+  const Scenario off = LoadScenarioString(
+      "guidance: {avoidance: false, separation_margin: 0.5, time_horizon: 2}\n"
+      "sensing: {proximity_range: 20, proximity_noise: 0.1}\n",
+      "scenarios/x.yaml", {});
+  EXPECT_FALSE(off.world.avoidance.enabled);
+  EXPECT_DOUBLE_EQ(off.world.avoidance.separation_margin_m, 0.5);
+  EXPECT_DOUBLE_EQ(off.world.avoidance.time_horizon_s, 2.0);
+  EXPECT_DOUBLE_EQ(off.world.sensing.proximity_range_m, 20.0);
+  EXPECT_DOUBLE_EQ(off.world.sensing.proximity_noise_m, 0.1);
+}
+
+TEST(LoaderErrors, PhysicallyImpossibleSpacingIsRefused) {
+  EXPECT_EQ(ErrorOf("vehicles:\n  placement: {min_spacing: 0.5}\n"),
+            "scenarios/x.yaml:2: vehicles.placement.min_spacing: must be at least the safety "
+            "distance 2·radius + guidance.separation_margin = 0.9 m (got 0.5)");
+  EXPECT_EQ(ErrorOf("vehicles:\n  placement:\n    positions: [[1, 1, 1], [1.5, 1, 1]]\n"),
+            "scenarios/x.yaml:3: vehicles.placement.positions: vehicles 0 and 1 start 0.5 m "
+            "apart, closer than the safety distance 2·radius + guidance.separation_margin = 0.9 m");
+  EXPECT_EQ(ErrorOf("sensing: {proximity_range: 0.5}"),
+            "scenarios/x.yaml:1: sensing.proximity_range: must be at least the safety distance "
+            "2·radius + guidance.separation_margin = 0.9 m (got 0.5)");
+  // a grid whose vertices are closer than two vehicles can be: R_s = 0.5 m gives 0.58 m cubes
+  EXPECT_NE(ErrorOf("sensing: {range: 0.5}\nalgorithm: {name: coverage, grid: cube}\n"), "");
+  EXPECT_NE(ErrorOf("sensing: {range: 0.5}\nalgorithm: {name: coverage, grid: cube}\n").find(
+                "algorithm.grid: the grid's vertices"),
+            std::string::npos);
+  // formation slots 0.5 m apart
+  EXPECT_NE(ErrorOf("vehicles: {count: 3, profile: fixed_wing, placement: {min_spacing: 5}}\n"
+                    "region: {size: [200, 200, 200]}\n"
+                    "algorithm: {name: formation, configuration: edge, spacing_m: 0.5}\n")
+                .find("algorithm.spacing_m: the formation's closest slots are 0.5 m apart"),
+            std::string::npos);
+}
+
 TEST(LoaderErrors, YamlSyntaxErrorHasItsLine) {
   const std::string e = ErrorOf("seed: 1\ncomms: {range: [1, 2\n");
   EXPECT_EQ(e.rfind("scenarios/x.yaml:", 0), 0u) << e;
