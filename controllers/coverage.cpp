@@ -392,7 +392,12 @@ SpreadMeasures CoverageAlgorithm::Measure(const engine::Snapshot& snapshot,
   for (const VertexIndex& v : targets) holders[VertexKey(v)] = 0;
   // a vehicle holds the target vertex whose flying goal (the vertex, or the point off the wall
   // nearest it when it lies beyond a wall) is nearest, if within the on-vertex tolerance
-  const double on_vertex_m = kOnVertexFraction * snapshot.sensing_range_m;
+  // (or on one of its first stations, where several vehicles share it)
+  const Guidance guidance(run_.world.profile, params_.guidance, run_.world.avoidance,
+                          run_.world.dt_s);
+  const double on_vertex_m =
+      std::max(kOnVertexFraction * snapshot.sensing_range_m,
+               guidance.StationSpacing() + params_.guidance.arrival_tolerance_m);
   const double clearance_m = run_.world.profile.radius_m + kWallClearance_m;
   for (size_t i = 0; i < n; ++i) {
     if (!snapshot.vehicles[i].alive) continue;
