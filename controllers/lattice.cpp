@@ -242,8 +242,12 @@ Lattice::Lattice(GridKind kind, double sensing_range_m, const GridFrame& frame)
     for (int b = 0; b < 3; ++b) rot_[a][b] = r[a][b];
 }
 
+Vec3 Lattice::LocalPosition(const VertexIndex& v) const {
+  return Combine(UnitBasis(kind_), v.i, v.j, v.k) * sensing_range_m_;
+}
+
 Vec3 Lattice::Position(const VertexIndex& v) const {
-  const Vec3 l = Combine(UnitBasis(kind_), v.i, v.j, v.k) * sensing_range_m_;
+  const Vec3 l = LocalPosition(v);
   return frame_.origin_m + Vec3{rot_[0][0] * l.x + rot_[0][1] * l.y + rot_[0][2] * l.z,
                                 rot_[1][0] * l.x + rot_[1][1] * l.y + rot_[1][2] * l.z,
                                 rot_[2][0] * l.x + rot_[2][1] * l.y + rot_[2][2] * l.z};

@@ -46,6 +46,9 @@ class Lattice {
 
   /// World position of a vertex.
   engine::Vec3 Position(const VertexIndex& v) const;
+  /// Position of a vertex in the lattice's own frame (about its origin, before yaw and pitch):
+  /// exact from the index alone, so every agent with the same R_s gets the same bits.
+  engine::Vec3 LocalPosition(const VertexIndex& v) const;
   /// The vertex nearest p (exact, ties broken deterministically).
   VertexIndex Nearest(const engine::Vec3& p) const;
   /// Neighbours of v, in a fixed order.

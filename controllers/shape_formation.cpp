@@ -10,15 +10,6 @@ namespace {
 
 using engine::Vec3;
 
-/// The point in the lattice's frame: Rᵀ(p − origin) with R = Rz(yaw)·Ry(pitch), as lattice.cpp.
-Vec3 ToFrame(const GridFrame& frame, const Vec3& p) {
-  const double cy = std::cos(frame.yaw_rad), sy = std::sin(frame.yaw_rad);
-  const double cp = std::cos(frame.pitch_rad), sp = std::sin(frame.pitch_rad);
-  const Vec3 d = p - frame.origin_m;
-  return {Dot(d, Vec3{cy * cp, sy * cp, -sp}), Dot(d, Vec3{-sy, cy, 0.0}),
-          Dot(d, Vec3{cy * sp, sy * sp, cp})};
-}
-
 /// Radius of a ball about the centre that holds the whole shape.
 double BoundingRadius(const ShapeSpec& s) {
   switch (s.kind) {
@@ -83,12 +74,17 @@ bool InsideShape(const ShapeSpec& s, const Vec3& p) {
 }
 
 std::vector<VertexIndex> ShapeVertices(const Lattice& lattice, const ShapeSpec& shape) {
-  const double r = BoundingRadius(shape);
+  // a cell wider than the shape's bounding ball: its surface vertices are not on the box's faces
+  const double r = BoundingRadius(shape) + lattice.sensing_range_m();
   const Vec3 o = lattice.frame().origin_m;
   const engine::Box ball{o - Vec3{r, r, r}, o + Vec3{r, r, r}};
   std::vector<VertexIndex> out;
   for (const VertexIndex& v : lattice.VerticesIn(ball, VertexSet::kInside)) {
-    if (InsideShape(shape, ToFrame(lattice.frame(), lattice.Position(v)))) out.push_back(v);
+    // From the index, not the world position: agents whose agreed origins differ by millimetres
+    // must still pick the same vertices on the shape's surface (a sphere of radius 20 m on a
+    // truncated-octahedral grid of R_s = 5 m has vertices exactly 20 m from its centre). The
+    // factor keeps those surface vertices inside (the shapes' "≤") whatever the rounding.
+    if (InsideShape(shape, lattice.LocalPosition(v) * (1.0 - 1e-12))) out.push_back(v);
   }
   return out;
 }

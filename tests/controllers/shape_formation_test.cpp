@@ -62,6 +62,35 @@ TEST(ShapeFormationTest, ShapeVerticesAreTheVerticesInsideInTheGridFrame) {
   EXPECT_NEAR(static_cast<double>(vs.size()), 40.0 * 20 * 12 / cell_m3, 12.0);
 }
 
+// Agents agree on the grid origin only to within millimetres; vertices that lie exactly on the
+// shape's surface must still be the same for all of them (they were not: a sphere run ended with
+// vehicles on surface vertices that the evaluator's agent counted as outside, and never finished).
+TEST(ShapeFormationTest, SurfaceVerticesDoNotDependOnTheAgreedOriginsLastBits) {
+  ShapeSpec s;
+  s.kind = ShapeKind::kSphere;
+  s.radius_m = 20;  // on the truncated-octahedral grid of R_s = 5 m, vertices lie exactly on it
+  engine::Rng rng(7);
+  // axis-aligned (surface vertices also on the bounding box's faces) and turned
+  for (const GridFrame& a :
+       {GridFrame{{30.0, 30.0, 30.0}}, GridFrame{{30.0, 30.0, 30.0}, 0.4, 0.1}}) {
+    const Lattice reference(GridKind::kTruncatedOctahedron, 5.0, a);
+    const std::vector<VertexIndex> expected = ShapeVertices(reference, s);
+    int on_surface = 0;
+    for (const VertexIndex& v : expected) {
+      on_surface += std::abs(Norm(reference.Position(v) - a.origin_m) - 20.0) < 1e-9;
+    }
+    EXPECT_GT(on_surface, 0) << "the case this test is about: vertices on the surface";
+    for (int trial = 0; trial < 50; ++trial) {
+      const Vec3 jitter{rng.Uniform(-5e-3, 5e-3), rng.Uniform(-5e-3, 5e-3),
+                        rng.Uniform(-5e-3, 5e-3)};
+      const Lattice other(GridKind::kTruncatedOctahedron, 5.0,
+                          GridFrame{a.origin_m + jitter, a.yaw_rad + rng.Uniform(-1e-6, 1e-6),
+                                    a.pitch_rad + rng.Uniform(-1e-6, 1e-6)});
+      EXPECT_EQ(ShapeVertices(other, s), expected) << "trial " << trial;
+    }
+  }
+}
+
 TEST(ShapeFormationTest, StagesEndWithEveryVehicleOnItsOwnVertexInsideTheShape) {
   const Box region{{0, 0, 0}, {60, 60, 60}};
   ShapeSpec shape;
