@@ -76,12 +76,15 @@ Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred, const Ve
   // ORCA alone brakes two vehicles that meet exactly head on to a standstill a safety distance
   // apart (and two crossing at right angles in the middle); the rule of the road breaks the tie:
   // a moving vehicle, oncoming or crossing, on the wanted path within the horizon turns the
-  // wanted velocity to the right (z up). Both do it, so they pass each other. Only for moving
-  // vehicles short of the goal: ORCA's own geometry already steers round standing ones, and a
-  // bias there makes a vehicle circle its neighbour.
+  // wanted velocity to the right (z up). Both do it, so they pass each other. Only for vehicles
+  // short of the goal. A standing vehicle counts only once this one has stopped too: ORCA's
+  // geometry steers round one a little off the path, but one exactly on it (a vehicle holding
+  // the station this one must pass to reach its own) leaves it at a standstill facing it, the
+  // local minimum of velocity obstacles; a bias while still moving makes a vehicle circle it.
   const double speed = Norm(preferred);
   if (speed <= 1e-9) return preferred;
   const Vec3 along = preferred / speed;
+  const bool stopped = Norm(velocity_m_s) < kOncomingFloor * profile_.v_max_m_s;
   Vec3 bias;
   for (const engine::ProximitySighting& s : o.proximity) {
     const Vec3& p = s.relative_position_m;
@@ -91,8 +94,9 @@ Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred, const Ve
     if (ahead_m + combined_m >= goal_distance_m) continue;
     const Vec3 other_velocity = velocity_m_s + s.relative_velocity_m_s;
     const double other_speed = Norm(other_velocity);
-    if (other_speed < kOncomingFloor * profile_.v_max_m_s ||
-        Dot(other_velocity, along) > kSameWayCos * other_speed) {
+    if (other_speed < kOncomingFloor * profile_.v_max_m_s) {
+      if (!stopped) continue;
+    } else if (Dot(other_velocity, along) > kSameWayCos * other_speed) {
       continue;
     }
     if (Norm(p - along * ahead_m) >= combined_m) continue;
@@ -119,13 +123,16 @@ size_t Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) co
     planes_.push_back({w.inward_normal * limit_m_s, w.inward_normal});
   }
   // other vehicles: reciprocal, each takes half of the avoidance (ORCA); those already closer
-  // than the keep-out distance first, hard like the walls, then the others
+  // than the safety distance first, hard like the walls, then the others. Inside the tracking
+  // slack but outside the safety distance a plane stays soft: there it asks a vehicle at rest
+  // to part at a fraction of a mm/s, which a heading across the other's bearing cannot give
+  // at the speeds one tick's acceleration reaches, and a hard plane would hold it there for ever
   size_t hard = planes_.size();
   for (int pass = 0; pass < 2; ++pass) {
     for (const engine::ProximitySighting& s : o.proximity) {
-      const double combined_m =
-          profile_.radius_m + s.radius_m + config_.separation_margin_m + slack_m_;
-      const bool too_close = SquaredNorm(s.relative_position_m) < combined_m * combined_m;
+      const double safety_m = profile_.radius_m + s.radius_m + config_.separation_margin_m;
+      const double combined_m = safety_m + slack_m_;
+      const bool too_close = SquaredNorm(s.relative_position_m) < safety_m * safety_m;
       if (too_close != (pass == 0)) continue;
       const Vec3 other_velocity = velocity_m_s + s.relative_velocity_m_s;
       planes_.push_back(OrcaHalfSpace(s.relative_position_m, velocity_m_s, other_velocity,
@@ -187,7 +194,7 @@ double Avoidance::SpeedAlong(const Vec3& heading, double speed_now_m_s, double w
   // no reachable speed keeps every plane: the vehicle cannot yet fly the safe velocity along its
   // heading. It takes the reachable speed nearest the safe velocity's component along it while
   // the turn brings the heading round (the tracking lag of non-holonomic ORCA), within what the
-  // hard planes permit (walls, and vehicles already closer than the keep-out distance); when
+  // hard planes permit (walls, and vehicles already closer than the safety distance); when
   // even they cannot be kept, the reachable speed that breaks them least
   if (permitted(hard, low, high)) return Clamp(wanted_m_s, low, high);
   auto worst = [&](double s) {
