@@ -122,21 +122,32 @@ size_t Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) co
                                            : -room_m / std::max(dt_s_, kPartingHorizons * horizon_s_);
     planes_.push_back({w.inward_normal * limit_m_s, w.inward_normal});
   }
-  // other vehicles: reciprocal, each takes half of the avoidance (ORCA); those already closer
-  // than the safety distance first, hard like the walls, then the others. Inside the tracking
-  // slack but outside the safety distance a plane stays soft: there it asks a vehicle at rest
-  // to part at a fraction of a mm/s, which a heading across the other's bearing cannot give
-  // at the speeds one tick's acceleration reaches, and a hard plane would hold it there for ever
+  // other vehicles: reciprocal, each takes half of the avoidance (ORCA); those within the keep-out
+  // distance first, hard like the walls, then the others
   size_t hard = planes_.size();
   for (int pass = 0; pass < 2; ++pass) {
     for (const engine::ProximitySighting& s : o.proximity) {
+      const Vec3& p = s.relative_position_m;
       const double safety_m = profile_.radius_m + s.radius_m + config_.separation_margin_m;
       const double combined_m = safety_m + slack_m_;
-      const bool too_close = SquaredNorm(s.relative_position_m) < safety_m * safety_m;
-      if (too_close != (pass == 0)) continue;
+      const double distance_sq = SquaredNorm(p);
+      const bool close = distance_sq < combined_m * combined_m;
+      if (close != (pass == 0)) continue;
       const Vec3 other_velocity = velocity_m_s + s.relative_velocity_m_s;
-      planes_.push_back(OrcaHalfSpace(s.relative_position_m, velocity_m_s, other_velocity,
-                                      combined_m, horizon_s_,
+      if (close && distance_sq >= safety_m * safety_m) {
+        // inside the tracking slack, outside the safety distance: approach no faster than the
+        // room left can be closed within the horizon, ⟨n, v_A − v_B⟩ ≥ −room/τ with n pointing
+        // away from B, each taking half. ORCA's own plane here would ask a vehicle at rest to
+        // part at a fraction of a mm/s, which no speed one tick's acceleration reaches along a
+        // heading across the other's bearing gives, and would hold it there for ever
+        const double distance_m = std::sqrt(distance_sq);
+        const Vec3 n = p * (-1.0 / distance_m);
+        const double room_m = distance_m - safety_m;
+        const double change_m_s = -room_m / horizon_s_ - Dot(n, velocity_m_s - other_velocity);
+        planes_.push_back({velocity_m_s + n * (0.5 * change_m_s), n});
+        continue;
+      }
+      planes_.push_back(OrcaHalfSpace(p, velocity_m_s, other_velocity, combined_m, horizon_s_,
                                       std::max(dt_s_, kPartingHorizons * horizon_s_), 0.5));
     }
     if (pass == 0) hard = planes_.size();
@@ -194,7 +205,7 @@ double Avoidance::SpeedAlong(const Vec3& heading, double speed_now_m_s, double w
   // no reachable speed keeps every plane: the vehicle cannot yet fly the safe velocity along its
   // heading. It takes the reachable speed nearest the safe velocity's component along it while
   // the turn brings the heading round (the tracking lag of non-holonomic ORCA), within what the
-  // hard planes permit (walls, and vehicles already closer than the safety distance); when
+  // hard planes permit (walls, and vehicles already within the keep-out distance); when
   // even they cannot be kept, the reachable speed that breaks them least
   if (permitted(hard, low, high)) return Clamp(wanted_m_s, low, high);
   auto worst = [&](double s) {

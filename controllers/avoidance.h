@@ -58,7 +58,7 @@ class Avoidance {
   engine::Vec3 RightOfWay(const Observation& observation, const engine::Vec3& preferred,
                           const engine::Vec3& velocity_m_s, double goal_distance_m) const;
   /// The ORCA half-spaces of every wall and vehicle sighted: first the hard ones (walls, and
-  /// vehicles already within the safety distance), whose count it returns.
+  /// vehicles already within the keep-out distance), whose count it returns.
   size_t BuildPlanes(const Observation& observation, const engine::Vec3& velocity_m_s) const;
   /// Rates that turn the heading toward direction, within the rate limits.
   void TurnToward(const engine::Pose& pose, const engine::Vec3& direction,
