@@ -23,6 +23,15 @@ engine::Vec3 ConsensusAverage(const engine::Vec3& own, std::span<const engine::V
   return sum / static_cast<double>(1 + neighbours.size());
 }
 
+bool LocallyAgreed(const engine::Vec3& before, const engine::Vec3& after,
+                   std::span<const engine::Vec3> neighbours, double tolerance_m) {
+  if (Distance(before, after) > tolerance_m) return false;
+  for (const engine::Vec3& v : neighbours) {
+    if (Distance(v, after) > tolerance_m) return false;
+  }
+  return true;
+}
+
 double CircularMean(double own_rad, std::span<const double> neighbours_rad) {
   // average the unit vectors (cos, sin) and take the angle of the result
   double c = std::cos(own_rad);

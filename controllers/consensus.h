@@ -16,6 +16,14 @@ namespace swarm3d::controllers {
 double ConsensusAverage(double own, std::span<const double> neighbours);
 /// eq. cons1 on each coordinate of a point or vector.
 engine::Vec3 ConsensusAverage(const engine::Vec3& own, std::span<const engine::Vec3> neighbours);
+/// The local agreement test that ends a consensus phase (the thesis leaves it open; DESIGN.md):
+/// this round the agent's own value moved by at most tolerance_m, and every neighbour's value is
+/// within tolerance_m of its new one. Agents that pass it for several rounds in a row stop. An
+/// agent that hears nobody agrees with itself: a network that is not connected agrees in parts
+/// (the thesis assumes it connected); grid search reconciles the parts when they meet.
+bool LocallyAgreed(const engine::Vec3& before, const engine::Vec3& after,
+                   std::span<const engine::Vec3> neighbours, double tolerance_m);
+
 /// eq. "common" as a circular mean atan2(Σ sin, Σ cos) of own and neighbours' angles, in
 /// (−π, π]; own when the unit vectors cancel (no mean direction exists).
 double CircularMean(double own_rad, std::span<const double> neighbours_rad);

@@ -117,8 +117,8 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
   // agreement, decided locally: own change and every neighbour's seed within the tolerance (an
   // angle counts by the displacement it causes one R_s away), for several rounds in a row
   const double tol = params_.agreement_tolerance_m;
-  bool agreed = Distance(before, seed_m_) <= tol && turned_rad * context_.sensing_range_m <= tol;
-  for (const Vec3& s : seeds) agreed = agreed && Distance(s, seed_m_) <= tol;
+  const bool agreed = LocallyAgreed(before, seed_m_, seeds, tol) &&
+                      turned_rad * context_.sensing_range_m <= tol;
   agreed_rounds_ = agreed ? agreed_rounds_ + 1 : 0;
 
   // eq. cons2: move to the nearest vertex of the grid the current seed defines

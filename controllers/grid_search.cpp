@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <tuple>
 #include <utility>
 
 #include "controllers/consensus.h"
@@ -50,6 +51,9 @@ void SearchAgent::Reset(const AgentContext& context) {
   wall_margin_m_ = context.profile.radius_m + config_.guidance.arrival_tolerance_m;
   started_ = false;
   grid_fixed_ = false;
+  agreed_rounds_ = 0;
+  grid_id_ = context.id.value;
+  adoptions_ = 0;
   done_ = false;
   grid_seed_m_ = {};
   region_keys_.clear();
@@ -75,6 +79,7 @@ Decision SearchAgent::Step(const Observation& observation) {
     }
     auto message = std::make_shared<SearchMessage>();
     message->grid_seed_m = grid_seed_m_;
+    message->grid_id = grid_id_;
     message->grid_fixed = grid_fixed_;
     if (config_.share_visited) {
       for (size_t n = 0; n < region_keys_.size(); ++n) {
@@ -102,19 +107,27 @@ void SearchAgent::StartRound(const Observation& observation, bool arrived) {
     if (const auto* s = dynamic_cast<const SearchMessage*>(m.payload.get())) messages.push_back(s);
   }
 
-  // common grid by consensus (eqs. cons3–cons4), then frozen for the search
+  // common grid by consensus (eqs. cons3–cons4), frozen for the search once the agent and its
+  // neighbours agree (a fixed number of rounds left agents on different grids, each then
+  // dropping the others' visited maps)
   bool just_frozen = false;
   if (config_.use_grid && !grid_fixed_) {
-    if (observation.round < config_.consensus_rounds) {
+    if (agreed_rounds_ < config_.agreement_rounds) {
+      // eq. cons4: p_i(k+1) = C[q_i(k)](p_i(k)), the nearest vertex of the grid of q_i(k)
+      current_ = lattice_.Nearest(position_m);
+      goal_m_ = GoalFor(current_);
       // eq. cons3: q_i(k+1) = (q_i(k) + Σ_j q_j(k)) / (1 + |N_i(k)|)
       std::vector<Vec3> seeds;
       for (const SearchMessage* s : messages) seeds.push_back(s->grid_seed_m);
+      const Vec3 before = grid_seed_m_;
       grid_seed_m_ = ConsensusAverage(grid_seed_m_, seeds);
+      for (const SearchMessage* s : messages) grid_id_ = std::min(grid_id_, s->grid_id);
       lattice_ = Lattice(config_.grid, context_.sensing_range_m, GridFrame{grid_seed_m_});
-      // eq. cons4: p_i(k+1) = C[q_i(k)](p_i(k)), the nearest vertex
-      current_ = lattice_.Nearest(position_m);
-      goal_m_ = GoalFor(current_);
-    } else {
+      const bool agreed =
+          LocallyAgreed(before, grid_seed_m_, seeds, config_.agreement_tolerance_m);
+      agreed_rounds_ = agreed ? agreed_rounds_ + 1 : 0;
+    }
+    if (agreed_rounds_ >= config_.agreement_rounds) {
       FreezeGrid();
       current_ = lattice_.Nearest(position_m);
       goal_m_ = GoalFor(current_);
@@ -122,9 +135,15 @@ void SearchAgent::StartRound(const Observation& observation, bool arrived) {
     }
   }
 
-  for (const SearchMessage* s : messages) Merge(*s);
+  bool adopted = false;
+  for (const SearchMessage* s : messages) adopted = Merge(*s) || adopted;
+  if (adopted) {
+    // on the adopted grid: to its vertex nearest where the vehicle is
+    current_ = lattice_.Nearest(position_m);
+    goal_m_ = GoalFor(current_);
+  }
 
-  const bool searching = !config_.use_grid || (grid_fixed_ && !just_frozen);
+  const bool searching = !config_.use_grid || (grid_fixed_ && !just_frozen && !adopted);
   if (!searching || !arrived) return;
   // the goal vertex is reached: it is searched
   if (config_.use_grid) {
@@ -143,8 +162,11 @@ void SearchAgent::Start(const Vec3& position_m) {
   // metric only) is one fixed grid shared by all
   started_ = true;
   grid_seed_m_ = position_m;
+  grid_id_ = context_.id.value;
   goal_m_ = position_m;
-  if (!config_.use_grid) {
+  if (config_.use_grid) {
+    lattice_ = Lattice(config_.grid, context_.sensing_range_m, GridFrame{grid_seed_m_});
+  } else {
     lattice_ = Lattice(config_.grid, context_.sensing_range_m, GridFrame{context_.region.min});
   }
 }
@@ -168,24 +190,43 @@ bool SearchAgent::StopRuleMet() const {
   return grid_fixed_ && !region_keys_.empty() && visited_count_ == region_keys_.size();
 }
 
-void SearchAgent::Merge(const SearchMessage& message) {
+bool SearchAgent::Merge(const SearchMessage& message) {
   for (const KnownTarget& t : message.targets) known_targets_.emplace(t.id.value, t.position_m);
-  if (!config_.share_visited || !grid_fixed_ || !message.grid_fixed) return;
+  if (!config_.use_grid || !grid_fixed_ || !message.grid_fixed) return false;
   // the same grid up to a small offset: keys name the same vertices
   if (Distance(message.grid_seed_m, grid_seed_m_) < kSameGridFraction * context_.sensing_range_m) {
-    for (uint64_t key : message.visited) MarkVisited(key);
-    return;
+    if (config_.share_visited) {
+      for (uint64_t key : message.visited) MarkVisited(key);
+    }
+    return false;
   }
-  // the same grid shifted by a lattice vector: keys are converted through positions. A grid that
-  // differs otherwise (consensus never met) is ignored: snapping its vertices to ours and back
-  // would spread "visited" to vertices nobody searched
+  // the same grid shifted by a lattice vector: keys are converted through positions
   const Vec3 offset_m =
       message.grid_seed_m - lattice_.Position(lattice_.Nearest(message.grid_seed_m));
-  if (Norm(offset_m) >= kSameGridFraction * context_.sensing_range_m) return;
   const Lattice theirs(config_.grid, context_.sensing_range_m, GridFrame{message.grid_seed_m});
-  for (uint64_t key : message.visited) {
-    MarkVisited(VertexKey(lattice_.Nearest(theirs.Position(VertexFromKey(key)))));
+  if (Norm(offset_m) < kSameGridFraction * context_.sensing_range_m) {
+    if (config_.share_visited) {
+      for (uint64_t key : message.visited) {
+        MarkVisited(VertexKey(lattice_.Nearest(theirs.Position(VertexFromKey(key)))));
+      }
+    }
+    return false;
   }
+  // another grid: the lower grid id (then the lower seed) stands, the other adopts it
+  const bool theirs_first =
+      message.grid_id != grid_id_
+          ? message.grid_id < grid_id_
+          : std::tie(message.grid_seed_m.x, message.grid_seed_m.y, message.grid_seed_m.z) <
+                std::tie(grid_seed_m_.x, grid_seed_m_.y, grid_seed_m_.z);
+  if (!theirs_first) return false;
+  grid_seed_m_ = message.grid_seed_m;
+  grid_id_ = message.grid_id;
+  FreezeGrid();
+  ++adoptions_;
+  if (config_.share_visited) {
+    for (uint64_t key : message.visited) MarkVisited(key);
+  }
+  return true;
 }
 
 void SearchAgent::See(std::span<const TargetSighting> sightings) {
@@ -322,20 +363,29 @@ void SearchAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Agent
     if (alive && reference == nullptr) reference = agent;
   }
 
-  // how far the agents' frozen grids are from one common grid (0 when consensus converged)
-  if (grid_mismatch_m_ < 0.0 && reference != nullptr && reference->grid_fixed()) {
+  // how far the agents' frozen grids are from one common grid (0 when consensus converged), at
+  // every round end once all are frozen: parts that agreed apart converge when they meet
+  if (reference != nullptr && reference->grid_fixed()) {
     double mismatch_m = 0.0;
     bool all_fixed = true;
+    uint64_t adoptions = 0;
     const Lattice& common = reference->lattice();
-    for (Agent* a : agents) {
-      const auto* agent = dynamic_cast<const SearchAgent*>(a);
+    for (size_t i = 0; i < agents.size(); ++i) {
+      const auto* agent = dynamic_cast<const SearchAgent*>(agents[i]);
       if (agent == nullptr) continue;
+      adoptions += agent->adoptions();
+      // a failed vehicle's grid no longer matters
+      if (i < snapshot.vehicles.size() && !snapshot.vehicles[i].alive) continue;
       all_fixed = all_fixed && agent->grid_fixed();
       const Vec3 origin_m = agent->lattice().frame().origin_m;
       mismatch_m =
           std::max(mismatch_m, Distance(origin_m, common.Position(common.Nearest(origin_m))));
     }
-    if (all_fixed) grid_mismatch_m_ = mismatch_m;
+    grid_adoptions_ = adoptions;
+    if (all_fixed) {
+      grid_mismatch_m_ = mismatch_m;
+      if (consensus_rounds_ < 0) consensus_rounds_ = static_cast<int64_t>(snapshot.round);
+    }
   }
 
   // what Draw shows: visited vertices and, on a frozen grid, the vacant region vertices
@@ -364,6 +414,7 @@ Summary SearchAlgorithm::Summarize() const {
   summary.emplace_back("targets_total", static_cast<int64_t>(targets_total_));
   summary.emplace_back("targets_found", static_cast<int64_t>(targets_found_));
   summary.emplace_back("stop_correct", any_stop_ && stops_correct_);
+  summary.emplace_back("consensus_rounds", consensus_rounds_);
   summary.emplace_back("rounds_to_stop", rounds_to_stop_);
   summary.emplace_back("seconds_to_stop", seconds_to_stop_);
   summary.emplace_back("path_length_to_stop_m", path_to_stop_m_);
@@ -373,6 +424,7 @@ Summary SearchAlgorithm::Summarize() const {
   summary.emplace_back("vertices_visited", static_cast<int64_t>(visits_.size()));
   summary.emplace_back("revisits", static_cast<int64_t>(revisits_));
   summary.emplace_back("grid_mismatch_m", grid_mismatch_m_);
+  summary.emplace_back("grid_adoptions", static_cast<int64_t>(grid_adoptions_));
   return summary;
 }
 
@@ -414,10 +466,13 @@ std::vector<ParamSpec> SearchGridParams() {
            "inside = the thesis's V∩M (gaps at the walls); covering = every cell meeting M");
   set.choices = {"inside", "covering"};
   specs.push_back(set);
-  ParamSpec consensus = Spec("consensus_rounds", ParamKind::kInt, int64_t{10},
-                             "rounds of grid-seed consensus (eqs. cons3-cons4) before the search");
-  consensus.min = 0;
-  specs.push_back(consensus);
+  specs.push_back(NumberSpec("agreement_tolerance_m", ParamKind::kNumber, 0.05,
+                             "the grid consensus (eqs. cons3-cons4) ends when the agent's seed "
+                             "and every neighbour's are within this, m",
+                             0.0, true));
+  specs.push_back(NumberSpec("agreement_rounds", ParamKind::kInt, int64_t{3},
+                             "consecutive agreed rounds before an agent freezes its grid", 1.0,
+                             false));
   ParamSpec tolerance = Spec("arrival_tolerance_m", ParamKind::kNumber, 0.5,
                              "distance from a goal that counts as arrived, m");
   tolerance.min = 0;
@@ -439,7 +494,8 @@ SearchConfig SearchConfigFrom(const ParamSet& params, const RunContext& run) {
       params.Choice("vertex_set") == "inside" ? VertexSet::kInside : VertexSet::kCovering;
   RequireSafeSpacing("grid", "the grid's vertices (sensing.range R_s sets their spacing)",
                      Lattice(config.grid, run.world.sensing.range_m).VertexSpacing(), run.world);
-  config.consensus_rounds = static_cast<uint32_t>(params.Int("consensus_rounds"));
+  config.agreement_tolerance_m = params.Number("agreement_tolerance_m");
+  config.agreement_rounds = static_cast<uint32_t>(params.Int("agreement_rounds"));
   config.guidance.arrival_tolerance_m = params.Number("arrival_tolerance_m");
   config.targets_total = run.targets_total;
   return config;

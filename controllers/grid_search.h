@@ -35,6 +35,7 @@ struct KnownTarget {
 /// What a search agent broadcasts each round.
 struct SearchMessage : MessagePayload {
   Vec3 grid_seed_m;                  ///< q_i, the consensus variable that places the grid
+  uint32_t grid_id = 0;              ///< lowest vehicle id whose seed went into the grid
   bool grid_fixed = false;           ///< the sender has ended its consensus phase
   std::vector<uint64_t> visited;     ///< VertexKey of every vertex it knows visited, ascending
   std::vector<KnownTarget> targets;  ///< targets it knows found, by ascending id
@@ -48,7 +49,11 @@ struct SearchConfig {
   StopRule stop_rule = StopRule::kKnownCount;
   bool use_grid = true;            ///< false: continuous moves, no consensus, no vertex set
   bool share_visited = true;       ///< broadcast and merge visited vertices
-  uint32_t consensus_rounds = 10;  ///< rounds of eqs. cons3–cons4 before the grid is frozen
+  /// Consensus (eqs. cons3–cons4) ends by the local agreement test: own seed moved and every
+  /// neighbour's seed within agreement_tolerance_m, for agreement_rounds rounds in a row
+  /// (0: the grid is frozen on the agent's own seed at once, for ideal harnesses).
+  double agreement_tolerance_m = 0.05;
+  uint32_t agreement_rounds = 3;
   uint32_t targets_total = 0;      ///< the known target count (scenario 1 of ch. 3)
   GuidanceParams guidance;
 };
@@ -83,7 +88,15 @@ class SearchAgent : public Agent {
   const Vec3& goal_m() const { return goal_m_; }
 
   /// Merges a neighbour's message into this agent's knowledge (visited vertices, targets).
-  void Merge(const SearchMessage& message);
+  /// Two parts of the network that agreed apart (out of range of each other while they agreed)
+  /// meet on different grids: the one whose grid has the higher grid_id adopts the other's and
+  /// starts its visited map afresh from the sender's (its own vertices of the old grid are not
+  /// carried over: snapping them would mark cells nobody searched). Returns whether it adopted.
+  bool Merge(const SearchMessage& message);
+  /// The id that names the agent's grid (the lowest vehicle id that took part in its consensus).
+  uint32_t grid_id() const { return grid_id_; }
+  /// How many times the agent adopted another part's grid.
+  uint32_t adoptions() const { return adoptions_; }
   /// Records the agent's own sightings.
   void See(std::span<const TargetSighting> sightings);
   /// Index of a key in region_keys(), if it is a region vertex.
@@ -117,6 +130,9 @@ class SearchAgent : public Agent {
   Guidance guidance_;
   bool started_ = false;
   bool grid_fixed_ = false;
+  uint32_t agreed_rounds_ = 0;
+  uint32_t grid_id_ = 0;
+  uint32_t adoptions_ = 0;
   bool done_ = false;
   Vec3 grid_seed_m_;
   std::vector<uint64_t> region_keys_;
@@ -178,7 +194,11 @@ class SearchAlgorithm : public Algorithm {
   std::vector<size_t> arrivals_seen_;    ///< per vehicle: arrivals already counted
   uint64_t revisits_ = 0;
   uint32_t agents_done_ = 0;
-  double grid_mismatch_m_ = -1.0;  ///< −1 until every agent's grid is frozen
+  /// how far the agents' grids are from one common grid at the last round end (−1 until every
+  /// agent's grid is frozen)
+  double grid_mismatch_m_ = -1.0;
+  int64_t consensus_rounds_ = -1;  ///< rounds until every live agent's grid was frozen
+  uint64_t grid_adoptions_ = 0;    ///< grids adopted when parts that agreed apart met
   std::vector<Vec3> drawn_visited_m_;
   std::vector<Vec3> drawn_vacant_m_;
 };

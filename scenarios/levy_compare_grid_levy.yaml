@@ -37,7 +37,6 @@ algorithm:
   l_min_m: 5.0           # half of R_s: short draws snap to a neighbour vertex on the grid
   normal_mean_m: 20.0    # grid_normal step length ~ N(20, 10) m
   normal_sd_m: 10.0
-  consensus_rounds: 10
 
 stop:
   max_rounds: 8000

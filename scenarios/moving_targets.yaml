@@ -37,7 +37,6 @@ algorithm:
   vertex_set: covering
   alpha: 2.0
   l_min_m: 5.0
-  consensus_rounds: 10
 
 stop:
   max_rounds: 8000

@@ -36,7 +36,6 @@ algorithm:
   neighbourhood: face
   vertex_set: covering
   stop_rule: known_count
-  consensus_rounds: 30    # rounds of eq. cons3 before the search: enough for the graph to agree
 
 stop:
   max_rounds: 1500

@@ -37,7 +37,6 @@ algorithm:
   neighbourhood: face    # the 14 face-adjacent cells; nearest | index27 change the results
   vertex_set: covering   # every cell meeting the region (inside = the thesis's V∩M, gaps at walls)
   stop_rule: known_count
-  consensus_rounds: 30    # rounds of eq. cons3 before the search: enough for the graph to agree
 
 stop:
   max_rounds: 1500

@@ -31,11 +31,11 @@ AgentContext Context(uint32_t id = 0) {
   return context;
 }
 
-SearchConfig Config(StopRule rule, uint32_t targets_total, uint32_t consensus_rounds = 0) {
+SearchConfig Config(StopRule rule, uint32_t targets_total, uint32_t agreement_rounds = 0) {
   SearchConfig config;
   config.stop_rule = rule;
   config.targets_total = targets_total;
-  config.consensus_rounds = consensus_rounds;
+  config.agreement_rounds = agreement_rounds;
   return config;
 }
 
@@ -74,18 +74,56 @@ TEST(GridSearchAgentTest, ConsensusAveragesTheGridSeedAndGoesToTheNearestVertex)
   auto other = std::make_shared<SearchMessage>();
   other->grid_seed_m = {30, 26, 23};
   std::vector<Message> inbox = {MessageFrom(1, other)};
+  const Vec3 before = agent.lattice().frame().origin_m;
   drive.ArriveAndRound(inbox);
-  // eq. cons3: (own + neighbour) / 2; eq. cons4: the nearest vertex of that grid
-  const Lattice expected(GridKind::kTruncatedOctahedron, kSensingM, GridFrame{{25, 23, 21.5}});
-  EXPECT_NEAR(agent.lattice().frame().origin_m.x, 25.0, 1e-12);
-  EXPECT_NEAR(agent.lattice().frame().origin_m.z, 21.5, 1e-12);
-  const Vec3 goal = expected.Position(expected.Nearest({20, 20, 20}));
-  EXPECT_NEAR(Distance(agent.goal_m(), goal), 0.0, 1e-9);
+  // eq. cons4: the nearest vertex of the grid of q_i(k), the seed before this round's update
+  const Lattice old_grid(GridKind::kTruncatedOctahedron, kSensingM, GridFrame{before});
+  EXPECT_NEAR(Distance(agent.goal_m(), old_grid.Position(old_grid.Nearest(drive.position_m))),
+              0.0, 1e-9);
+  // eq. cons3: q_i(k+1) = (own + neighbour) / 2
+  EXPECT_NEAR(agent.lattice().frame().origin_m.x, (before.x + 30.0) / 2, 1e-12);
+  EXPECT_NEAR(agent.lattice().frame().origin_m.z, (before.z + 23.0) / 2, 1e-12);
   EXPECT_FALSE(agent.grid_fixed());
-  drive.ArriveAndRound();
-  drive.ArriveAndRound();
-  EXPECT_TRUE(agent.grid_fixed());
-  EXPECT_FALSE(agent.region_keys().empty());
+}
+
+// The consensus ends by the local agreement test, never by a round budget: an agent whose
+// neighbour still holds a far seed keeps averaging, and freezes only after agreement_rounds
+// rounds in a row in which its seed and every neighbour's agreed.
+TEST(GridSearchAgentTest, GridIsFrozenOnlyAfterRoundsOfLocalAgreement) {
+  SearchConfig config = Config(StopRule::kKnownCount, 1, 3);
+  config.agreement_tolerance_m = 0.05;
+  GridSearchAgent agent(config);
+  agent.Reset(Context());
+  Driver drive{agent, {20, 20, 20}};
+  drive.Round();
+  // a neighbour that keeps a seed 10 m away: the agent halves the gap each round (eq. cons3),
+  // and freezes in the third round in a row that ends with the gap within the tolerance
+  auto far = std::make_shared<SearchMessage>();
+  far->grid_seed_m = {30, 20, 20};
+  std::vector<Message> inbox = {MessageFrom(1, far)};
+  std::vector<double> gaps;
+  int frozen_at = -1;
+  for (int k = 0; k < 40 && frozen_at < 0; ++k) {
+    drive.ArriveAndRound(inbox);
+    gaps.push_back(Distance(agent.lattice().frame().origin_m, far->grid_seed_m));
+    if (agent.grid_fixed()) frozen_at = k;
+  }
+  ASSERT_GE(frozen_at, 3);
+  EXPECT_GT(gaps[frozen_at - 3], 0.05) << "frozen a round late";
+  for (int k = frozen_at - 2; k <= frozen_at; ++k) EXPECT_LE(gaps[k], 0.05) << "round " << k;
+  // a neighbour within the tolerance from the start: frozen in the third round, not before
+  GridSearchAgent quick(config);
+  quick.Reset(Context());
+  Driver q{quick, {20, 20, 20}};
+  auto near = std::make_shared<SearchMessage>();
+  near->grid_seed_m = {20.01, 20, 20};
+  std::vector<Message> near_inbox = {MessageFrom(1, near)};
+  q.Round(near_inbox);
+  q.ArriveAndRound(near_inbox);
+  EXPECT_FALSE(quick.grid_fixed());
+  q.ArriveAndRound(near_inbox);
+  EXPECT_TRUE(quick.grid_fixed());
+  EXPECT_FALSE(quick.region_keys().empty());
 }
 
 TEST(GridSearchAgentTest, MergesVisitedVerticesAndTargetsFromNeighbours) {
@@ -126,10 +164,12 @@ TEST(GridSearchAgentTest, MergesVisitedVerticesAndTargetsFromNeighbours) {
   drive.Round(inbox);
   EXPECT_TRUE(agent.visited(1));
 
-  // a grid that differs by other than a lattice vector (consensus never met) shares no vertices
+  // a grid that differs by other than a lattice vector (a part of the network that agreed
+  // apart) with a higher grid id shares no vertices: the agent keeps its own grid and map
   const size_t before_foreign = agent.visited_count();
   auto foreign = std::make_shared<SearchMessage>();
   foreign->grid_seed_m = {34, 30, 30};
+  foreign->grid_id = 5;
   foreign->grid_fixed = true;
   const Lattice other(GridKind::kTruncatedOctahedron, kSensingM, GridFrame{foreign->grid_seed_m});
   for (size_t n = 0; n < keys.size(); ++n) {
@@ -138,6 +178,7 @@ TEST(GridSearchAgentTest, MergesVisitedVerticesAndTargetsFromNeighbours) {
   inbox = {MessageFrom(3, foreign)};
   drive.Round(inbox);
   EXPECT_EQ(agent.visited_count(), before_foreign);
+  EXPECT_NEAR(Distance(agent.lattice().frame().origin_m, {30, 30, 30}), 0.0, 1e-12);
 
   // the agent's broadcast carries what it knows
   const Decision d = drive.Round();
@@ -147,6 +188,50 @@ TEST(GridSearchAgentTest, MergesVisitedVerticesAndTargetsFromNeighbours) {
   EXPECT_EQ(sent->visited.size(), agent.visited_count());
   ASSERT_EQ(sent->targets.size(), 1u);
   EXPECT_EQ(sent->targets[0].id.value, 4u);
+}
+
+// Parts of the network that agreed out of range of each other meet on different grids: the one
+// whose grid has the higher id adopts the other's, with the sender's visited map only (its own
+// vertices of the old grid name cells of a grid nobody else uses), and flies to its new grid.
+TEST(GridSearchAgentTest, AdoptsTheGridOfAPartWithALowerGridId) {
+  GridSearchAgent agent(Config(StopRule::kKnownCount, 3));
+  agent.Reset(Context(3));
+  Driver drive{agent, {30, 30, 30}};
+  drive.Round();
+  ASSERT_TRUE(agent.grid_fixed());
+  ASSERT_EQ(agent.grid_id(), 3u);
+  drive.ArriveAndRound();  // it searches: its first vertex is visited
+  ASSERT_GE(agent.visited_count(), 1u);
+
+  auto other = std::make_shared<SearchMessage>();
+  other->grid_seed_m = {33.3, 31.1, 29.2};
+  other->grid_id = 1;
+  other->grid_fixed = true;
+  const Lattice theirs(GridKind::kTruncatedOctahedron, kSensingM, GridFrame{other->grid_seed_m});
+  const auto their_keys = theirs.VerticesIn(Context().region, VertexSet::kCovering);
+  other->visited = {VertexKey(their_keys[0]), VertexKey(their_keys[5])};
+  std::sort(other->visited.begin(), other->visited.end());
+  std::vector<Message> inbox = {MessageFrom(1, other)};
+  drive.ArriveAndRound(inbox);
+  EXPECT_EQ(agent.grid_id(), 1u);
+  EXPECT_EQ(agent.adoptions(), 1u);
+  EXPECT_NEAR(Distance(agent.lattice().frame().origin_m, other->grid_seed_m), 0.0, 1e-12);
+  EXPECT_EQ(agent.visited_count(), 2u);
+  EXPECT_NEAR(Distance(agent.goal_m(), theirs.Position(theirs.Nearest(drive.position_m))), 0.0,
+              1e-9);
+  // the one with the lower id keeps its grid
+  GridSearchAgent first(Config(StopRule::kKnownCount, 3));
+  first.Reset(Context(1));
+  Driver d1{first, other->grid_seed_m};
+  d1.Round();
+  auto higher = std::make_shared<SearchMessage>();
+  higher->grid_seed_m = {30, 30, 30};
+  higher->grid_id = 3;
+  higher->grid_fixed = true;
+  std::vector<Message> inbox1 = {MessageFrom(3, higher)};
+  d1.ArriveAndRound(inbox1);
+  EXPECT_EQ(first.adoptions(), 0u);
+  EXPECT_NEAR(Distance(first.lattice().frame().origin_m, other->grid_seed_m), 0.0, 1e-12);
 }
 
 TEST(GridSearchAgentTest, MovesToAnUnvisitedNeighbourWhileOneExists) {

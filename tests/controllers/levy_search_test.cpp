@@ -33,7 +33,7 @@ SearchConfig Config(bool use_grid) {
   SearchConfig config;
   config.use_grid = use_grid;
   config.share_visited = false;
-  config.consensus_rounds = 0;
+  config.agreement_rounds = 0;
   config.targets_total = 1;
   return config;
 }
