@@ -5,7 +5,7 @@
 //   name                                  [A-Za-z0-9_.-]+              the file's stem
 //   seed                                  integer in [0, 2^63)         1
 //   trial                                 integer >= 0                 0
-//   dt                                    number in (0, 1] s           0.01
+//   dt                                    number in [1e-6, 1] s        0.01
 //   region.size                           [x, y, z], each > 0          [100, 100, 100] (min = 0)
 //   region.min, region.max                [x, y, z], max > min         (instead of size)
 //   wall_thickness                        number > 0 m                 1
@@ -838,7 +838,9 @@ Scenario LoadTree(const Context& ctx, const YAML::Node& doc,
   auto& world = scenario.world;
   world.seed = root.Count("seed", 1);
   world.trial = root.Count("trial", 0);
-  world.dt_s = root.Number("dt", 0.01, {0.0, 1.0, true, false});
+  // a microsecond tick is far finer than any vehicle here needs; below it a run of minutes has
+  // more ticks than a 64-bit counter (and years of wall time)
+  world.dt_s = root.Number("dt", 0.01, Closed(1e-6, 1.0));
   world.region = LoadRegion(root);
   world.wall_thickness_m = root.Number("wall_thickness", 1.0, Positive());
   LoadGuidance(root, world);

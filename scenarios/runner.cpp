@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -22,9 +23,13 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Ticks in t_s simulated seconds, rounded up (a stop or cadence never fires early).
+/// Ticks in t_s simulated seconds, rounded up (a stop or cadence never fires early), at least
+/// one; a duration longer than a 64-bit tick count holds saturates (no limit in practice)
+/// instead of overflowing the cast (a cadence of 0 ticks then divided by zero).
 uint64_t TicksIn(double t_s, double dt_s) {
-  return static_cast<uint64_t>(std::max(1.0, std::ceil(t_s / dt_s - 1e-9)));
+  const double ticks = std::ceil(t_s / dt_s - 1e-9);
+  if (!(ticks < 1.0e19)) return std::numeric_limits<uint64_t>::max();
+  return static_cast<uint64_t>(std::max(1.0, ticks));
 }
 
 /// Records frames at the render cadence; without a renderer in the build it refuses frames.

@@ -293,6 +293,10 @@ TEST(LoaderErrors, PhysicallyImpossibleSpacingIsRefused) {
             std::string::npos);
 }
 
+TEST(LoaderErrors, TicksFinerThanAMicrosecondAreRefused) {
+  EXPECT_EQ(ErrorOf("dt: 1e-17\n"), "scenarios/x.yaml:1: dt: must be in [1e-06, 1] (got 1e-17)");
+}
+
 TEST(LoaderErrors, YamlSyntaxErrorHasItsLine) {
   const std::string e = ErrorOf("seed: 1\ncomms: {range: [1, 2\n");
   EXPECT_EQ(e.rfind("scenarios/x.yaml:", 0), 0u) << e;

@@ -158,6 +158,24 @@ TEST(RunnerFrames, FramesAtTheRoundCadenceDoNotChangeResults) {
   EXPECT_EQ(drawn.state_hash, plain.state_hash);
   fs::remove_all(dir);
 }
+
+// A cadence or a limit longer than a 64-bit tick count saturates: it once overflowed the cast and
+// took tick % 0 (SIGFPE), or ended a "no limit" run after one tick.
+TEST(RunnerFrames, HugeDurationsMeanNoLimitNotACrash) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("swarm3d_runner_frames_huge_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  RunOptions options;
+  options.frames_dir = (dir / "frames").string();
+  const RunResult r = RunScenario(
+      Rendezvous({"stop.max_rounds=3", "stop.max_seconds=1e18", "render.enabled=true",
+                  "render.size=[16, 16]", "render.every_rounds=0", "render.every_seconds=1e300"}),
+      options);
+  EXPECT_EQ(r.stop_reason, "max_rounds");
+  EXPECT_EQ(r.rounds, 3u);
+  EXPECT_EQ(r.frames_written, 2);  // the start and the last state, none between
+  fs::remove_all(dir);
+}
 #endif
 
 }  // namespace
