@@ -3,6 +3,7 @@
 add_library(swarm3d_scenarios STATIC
   cli.cpp
   output.cpp
+  output_dir.cpp
   loader.cpp
   runner.cpp
   cmd_run.cpp

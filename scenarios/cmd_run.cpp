@@ -1,11 +1,14 @@
 // `swarm3d run` (one scenario to its stop rule, outputs written atomically) and
 // `swarm3d algorithms` (every algorithm with its parameters, defaults and docs).
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@
 #include "scenarios/commands.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
+#include "scenarios/output_dir.h"
 #include "scenarios/runner.h"
 
 namespace swarm3d::scenarios {
@@ -33,7 +37,10 @@ constexpr char kRunHelp[] =
     "  --frames-every N   a frame every N rounds (implies --frames)\n"
     "  --size WxH         frame size in pixels (default 1280x720)\n"
     "  --video            also encode DIR/run.mp4 with ffmpeg when installed (implies --frames)\n"
-    "exit status: 0 done, 1 runtime error, 2 bad usage or scenario (then nothing is written)\n";
+    "exit status: 0 done, 1 runtime error, 2 bad usage or scenario (then nothing is written),\n"
+    "130 interrupted by SIGINT or SIGTERM (DIR then holds the run so far, stop_reason\n"
+    "interrupted). DIR is written as a unit: a staging folder beside it is swapped in when\n"
+    "complete, so DIR always holds one whole run; it must be new, empty or a swarm3d output.\n";
 
 constexpr char kAlgorithmsHelp[] =
     "usage: swarm3d algorithms [--format table|json]\n"
@@ -175,6 +182,35 @@ void PrintAlgorithmsJson(std::ostream& out) {
   out << json.str();
 }
 
+// set by SIGINT or SIGTERM during a run: the run stops at the next tick and writes its folder
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+
+/// SIGINT and SIGTERM stop the run gracefully while this lives; a second one acts as usual
+/// (SA_RESETHAND), so an impatient user can still kill it.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    struct sigaction action {};
+    action.sa_handler = OnInterrupt;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
 }  // namespace
 
 int CmdRun(int argc, char** argv) {
@@ -243,22 +279,27 @@ int CmdRun(int argc, char** argv) {
   }
 #endif
 
-  // the output folder must be writable before the run starts
+  // the run writes into a fresh staging folder beside the output folder, swapped into place
+  // once complete: the folder holds one whole run, the previous or this one, whatever happens
   const std::filesystem::path dir =
       !out_dir.empty() ? std::filesystem::path(out_dir)
                        : (!scenario.output.dir.empty() ? std::filesystem::path(scenario.output.dir)
                                                        : std::filesystem::path("out") / scenario.name);
+  const InterruptGuard interrupts;
+  std::unique_ptr<StagedOutputDir> staged;
   try {
-    EnsureWritableDir(dir);
+    staged = std::make_unique<StagedOutputDir>(dir);
   } catch (const std::exception& e) {
     std::cerr << "swarm3d run: " << e.what() << '\n';
     return 1;
   }
+  const std::filesystem::path& stage = staged->staging();
 
   // run
   RunOptions options;
-  options.frames_dir = (dir / "frames").string();
-  options.video_path = (dir / "run.mp4").string();
+  options.frames_dir = (stage / "frames").string();
+  options.video_path = (stage / "run.mp4").string();
+  options.interrupt = &g_interrupted;
   ProgressLine progress;
   if (!quiet) options.progress = [&progress](const RunProgress& p) { progress.Show(p); };
   RunResult result;
@@ -272,12 +313,13 @@ int CmdRun(int argc, char** argv) {
   progress.End();
   if (!result.video_message.empty() && !quiet) std::cerr << result.video_message << '\n';
 
-  // outputs, each atomically
+  // outputs, then the folder swapped into place
   try {
     if (scenario.output.metrics) {
-      WriteFileAtomic(dir / "metrics.csv", MetricsCsv(result.columns, result.rows));
+      WriteFileAtomic(stage / "metrics.csv", MetricsCsv(result.columns, result.rows));
     }
-    WriteFileAtomic(dir / "summary.json", SummaryJson(result.summary));
+    WriteFileAtomic(stage / "summary.json", SummaryJson(result.summary));
+    staged->Commit();
   } catch (const std::exception& e) {
     std::cerr << "swarm3d run: " << e.what() << '\n';
     return 1;
@@ -289,7 +331,7 @@ int CmdRun(int argc, char** argv) {
   if (result.frames_written > 0) line << ", " << result.frames_written << " frames";
   line << ")\n";
   std::cout << line.str();
-  return 0;
+  return result.stop_reason == "interrupted" ? 130 : 0;
 }
 
 int CmdAlgorithms(int argc, char** argv) {

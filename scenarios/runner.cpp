@@ -200,6 +200,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       result.stop_reason = "max_rounds";
     } else if (world.tick() >= max_ticks) {
       result.stop_reason = "max_seconds";
+    } else if (options.interrupt != nullptr && options.interrupt->load(std::memory_order_relaxed)) {
+      result.stop_reason = "interrupted";
     }
     if (!result.stop_reason.empty()) break;
 

@@ -3,6 +3,7 @@
 // so trials can run in threads; writes nothing unless frames are asked for.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -28,6 +29,9 @@ struct RunOptions {
   /// Called about every progress_interval_s of wall time (may be empty).
   std::function<void(const RunProgress&)> progress;
   double progress_interval_s = 0.5;
+  /// When set and it becomes true (a SIGINT or SIGTERM handler), the run stops after the tick
+  /// in progress with stop_reason "interrupted" and returns a complete result.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 /// Everything a run produced, in memory.
@@ -39,7 +43,7 @@ struct RunResult {
   uint64_t rounds = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
-  std::string stop_reason;  ///< finished | all_done | no_live_vehicles | max_rounds | max_seconds
+  std::string stop_reason;  ///< finished | all_done | no_live_vehicles | max_rounds | max_seconds | interrupted
   uint64_t state_hash = 0;  ///< World::StateHash() at the end
   int frames_written = 0;
   std::string video_message;  ///< what became of the video, when one was asked for

@@ -1,6 +1,7 @@
 // End-to-end tests of `swarm3d run` and `swarm3d algorithms`: the built binary for exit statuses
 // and what lands on disk, CmdRun in-process for a full run's outputs.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -128,6 +129,75 @@ TEST_F(CmdRunTest, InProcessRunWritesMetricsAndSummary) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_ / "run")) ++entries;
   EXPECT_EQ(entries, 2);
+}
+
+// The output folder is a unit: a rerun replaces it whole (no old frames beside a run without
+// any, no old metrics.csv beside a run that writes none), nothing is left beside it, and a folder
+// holding files no run wrote is refused rather than replaced.
+TEST_F(CmdRunTest, OutputFolderHoldsExactlyOneRun) {
+  Write("ok.yaml",
+        "name: ok\nvehicles: {count: 2}\nstop: {max_rounds: 2}\n"
+        "render: {size: [32, 24]}\n");
+  std::string err;
+  ASSERT_EQ(Swarm3d("run ok.yaml --quiet --out o --frames", err), 0) << err;
+  ASSERT_TRUE(fs::exists(dir_ / "o" / "frames"));
+  ASSERT_TRUE(fs::exists(dir_ / "o" / "metrics.csv"));
+  // a rerun without frames and without metrics: only its summary remains
+  ASSERT_EQ(Swarm3d("run ok.yaml --quiet --out o --set output.metrics=false", err), 0) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "frames"));
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "metrics.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "o" / "summary.json"));
+  EXPECT_EQ(Entries(), 2);  // ok.yaml and o: no staging folder left beside it
+  // a folder with someone else's file is not replaced
+  fs::create_directories(dir_ / "mine");
+  Write("mine/notes.txt", "keep me\n");
+  EXPECT_EQ(Swarm3d("run ok.yaml --quiet --out mine", err), 1);
+  EXPECT_NE(err.find("notes.txt"), std::string::npos) << err;
+  EXPECT_EQ(ReadAll(dir_ / "mine" / "notes.txt"), "keep me\n");
+  EXPECT_EQ(Swarm3d("run ok.yaml --quiet --out .", err), 1);
+}
+
+// SIGTERM (and SIGINT) stop a run at the next tick; the folder then holds that run, complete,
+// with stop_reason "interrupted" and exit 130. SIGKILL leaves the previous run whole; the next
+// run removes the staging folder the killed one left.
+TEST_F(CmdRunTest, InterruptedAndKilledRunsLeaveOneWholeRun) {
+  // four vehicles out of range of each other never meet: the run goes on until stopped
+  Write("long.yaml", "name: long\nvehicles: {count: 4}\ncomms: {range: 1}\n"
+                     "stop: {max_rounds: 100000000, max_seconds: 1e9}\n");
+  Write("short.yaml", "name: short\nvehicles: {count: 2}\nstop: {max_rounds: 2}\n");
+  std::string err;
+  ASSERT_EQ(Swarm3d("run short.yaml --quiet --out o", err), 0) << err;
+  std::string before = ReadAll(dir_ / "o" / "summary.json");
+  for (const int signal : {SIGTERM, SIGKILL}) {
+    const std::string command = "cd '" + dir_.string() + "' && exec '" SWARM3D_BINARY
+                                "' run long.yaml --quiet --out o >/dev/null 2>&1";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::usleep(2000 * 1000);  // well into the run, even under sanitizers
+    ::kill(pid, signal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    const std::string summary = ReadAll(dir_ / "o" / "summary.json");
+    if (signal == SIGTERM) {
+      ASSERT_TRUE(WIFEXITED(status));
+      EXPECT_EQ(WEXITSTATUS(status), 130);
+      EXPECT_NE(summary.find("\"stop_reason\": \"interrupted\""), std::string::npos) << summary;
+      EXPECT_NE(summary.find("\"scenario\": \"long\""), std::string::npos);
+      EXPECT_TRUE(fs::exists(dir_ / "o" / "metrics.csv"));
+      ASSERT_EQ(Swarm3d("run short.yaml --quiet --out o", err), 0) << err;
+      before = ReadAll(dir_ / "o" / "summary.json");
+    } else {
+      EXPECT_TRUE(WIFSIGNALED(status));
+      EXPECT_EQ(summary, before) << "a killed run must leave the previous run whole";
+      EXPECT_EQ(Entries(), 4);  // the yamls, o, the killed run's staging folder
+      ASSERT_EQ(Swarm3d("run short.yaml --quiet --out o", err), 0) << err;
+      EXPECT_EQ(Entries(), 3) << "the next run removes what the killed one left";
+    }
+  }
 }
 
 }  // namespace
