@@ -31,6 +31,10 @@ constexpr double kOncomingFloor = 0.1;
 constexpr double kSameWayCos = 0.5;
 // walls are avoided over this many avoidance horizons (nothing reciprocates)
 constexpr double kWallHorizons = 2.0;
+// speed along the heading judges a plane kept when it is broken by less than this, m/s: a
+// vehicle held exactly at a wall's clearance (where guidance puts goals near walls) has a plane
+// asking it to part at 1e-13 m/s, which a heading a hair toward the wall cannot give at any speed
+constexpr double kPlaneTolerance_m_s = 1e-3;
 // two vehicles already inside each other's safety distance part within this share of the
 // horizon (RVO2 parts them within one of its 0.25 s steps; one 0.01 s tick would ask for speeds
 // no vehicle has, and a crowd would freeze in the least-violation fallback)
@@ -175,6 +179,39 @@ void Avoidance::TurnToward(const engine::Pose& pose, const Vec3& direction, Comm
   command.yaw_rate_rad_s = r;
 }
 
+Vec3 Avoidance::FlyableDirection(const engine::Pose& pose, const Vec3& safe, double speed_now_m_s,
+                                  size_t hard) const {
+  const Vec3 direction = safe / Norm(safe);
+  double yaw_rad = pose.yaw_rad, pitch_rad = 0.0;
+  engine::HeadingAngles(direction, yaw_rad, pitch_rad);
+  const double limit = profile_.pitch_limit_rad;
+  if (std::abs(pitch_rad) <= limit) return direction;
+  // steeper than the pitch limit: the heading keeps a horizontal part cos(limit) whose bearing
+  // the direction hardly defines. Pointed at a wall the vehicle climbs beside, the wall's plane
+  // permits no speed at all (a vehicle stood for ever at a corner of the region). Of the
+  // direction's own bearing, the bearing away from the hard planes (walls, close vehicles) and
+  // the current one, the heading that makes the most progress along the safe velocity is flown.
+  const double pitch_flown = Clamp(pitch_rad, -limit, limit);
+  Vec3 away;
+  for (size_t k = 0; k < hard; ++k) away += Vec3{planes_[k].normal.x, planes_[k].normal.y, 0.0};
+  double candidates[3] = {pose.yaw_rad, 0.0, 0.0};
+  int count = 1;
+  if (std::hypot(direction.x, direction.y) > 1e-12) candidates[count++] = yaw_rad;
+  if (std::hypot(away.x, away.y) > 1e-9) candidates[count++] = std::atan2(away.y, away.x);
+  Vec3 best = engine::Centreline(pose.yaw_rad, pitch_flown);
+  double best_progress = -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < count; ++c) {
+    const Vec3 heading = engine::Centreline(candidates[c], pitch_flown);
+    const double speed = SpeedAlong(heading, speed_now_m_s, Dot(safe, heading), hard);
+    const double progress = speed * Dot(heading, direction);
+    if (progress > best_progress + 1e-12) {
+      best_progress = progress;
+      best = heading;
+    }
+  }
+  return best;
+}
+
 double Avoidance::SpeedAlong(const Vec3& heading, double speed_now_m_s, double wanted_m_s,
                              size_t hard) const {
   // the speeds this tick can reach: |Δv| ≤ a_max·dt inside [v_min, v_max]
@@ -189,7 +226,7 @@ double Avoidance::SpeedAlong(const Vec3& heading, double speed_now_m_s, double w
     for (size_t k = 0; k < count; ++k) {
       const OrcaPlane& plane = planes_[k];
       const double a = Dot(plane.normal, heading);
-      const double b = Dot(plane.normal, plane.point);
+      const double b = Dot(plane.normal, plane.point) - kPlaneTolerance_m_s;
       if (std::abs(a) <= 1e-12) {
         if (b > 0.0) low = std::numeric_limits<double>::infinity();  // no speed along c helps
       } else if (a > 0.0) {
@@ -293,7 +330,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
   Command command = desired;
   const double safe_speed = Norm(safe);
   if (safe_speed > kDirectionFloor * profile_.v_max_m_s) {
-    TurnToward(pose, safe / safe_speed, command);
+    TurnToward(pose, FlyableDirection(pose, safe, o.self.speed_m_s, hard), command);
   }
   engine::Pose turned = pose;
   turned.yaw_rad += command.yaw_rate_rad_s * dt_s_;

@@ -60,6 +60,10 @@ class Avoidance {
   /// The ORCA half-spaces of every wall and vehicle sighted: first the hard ones (walls, and
   /// vehicles already within the keep-out distance), whose count it returns.
   size_t BuildPlanes(const Observation& observation, const engine::Vec3& velocity_m_s) const;
+  /// The direction to turn toward for the safe velocity: itself, or, when it is steeper than
+  /// the pitch limit, the heading at the limit whose bearing makes the most progress along it.
+  engine::Vec3 FlyableDirection(const engine::Pose& pose, const engine::Vec3& safe,
+                                double speed_now_m_s, size_t hard) const;
   /// Rates that turn the heading toward direction, within the rate limits.
   void TurnToward(const engine::Pose& pose, const engine::Vec3& direction,
                   engine::Command& command) const;

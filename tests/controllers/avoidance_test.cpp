@@ -85,6 +85,41 @@ TEST(AvoidanceTest, BacksOffAWallAheadAndNotAWallBehind) {
   EXPECT_EQ(behind.speed_m_s, 5.0);
 }
 
+// A quadrotor climbing straight up beside a wall, held exactly at the wall's clearance (where
+// guidance keeps goals near walls), flies at its pitch limit, so its heading keeps a horizontal
+// part. With that part a hair toward the wall, the wall's plane asked it to part at 1e-13 m/s,
+// which no speed gives, and it hung there for ever (round-timeout stalls in the intruders
+// scenario): it must climb past the vehicle above it, never touching the wall or the vehicle.
+TEST(AvoidanceTest, ClimbsBesideAWallAtThePitchLimit) {
+  const VehicleProfile& pf = Profile("quadrotor");
+  const Avoidance a = Filter("quadrotor");
+  Vec3 p{55.4, 28.0, 20.0};  // 0.6 m from the wall x = 56, the clearance it keeps
+  const Vec3 other{54.3, 28.0, 21.9};  // a vehicle holding its station above and inward
+  engine::Pose pose;
+  pose.yaw_rad = 0.0;                  // the horizontal part of the heading points at the wall
+  pose.pitch_rad = -pf.pitch_limit_rad;  // nose up, as far as it goes
+  double speed = 0.0;
+  double closest_wall_m = 1e9;
+  for (int k = 0; k < 500; ++k) {
+    std::vector<ProximitySighting> others = {{other - p, {0, 0, 0}, pf.radius_m}};
+    std::vector<WallSighting> walls = {{{-1, 0, 0}, 56.0 - p.x}};
+    Observation o = Flying(speed, others, walls);
+    o.self.pose = pose;
+    const Vec3 intended = Vec3{-0.3, 0.0, 5.0} * (5.0 / Norm(Vec3{-0.3, 0.0, 5.0}));
+    const Command c = a.Filter(o, Command{std::min(speed + pf.a_max_m_s2 * kDt, 5.0), 0, 0},
+                               &intended, 14.0);
+    pose.yaw_rad += c.yaw_rate_rad_s * kDt;
+    pose.pitch_rad = std::clamp(pose.pitch_rad + c.pitch_rate_rad_s * kDt, -pf.pitch_limit_rad,
+                                pf.pitch_limit_rad);
+    speed = c.speed_m_s;
+    p += engine::Centreline(pose) * (speed * kDt);
+    closest_wall_m = std::min(closest_wall_m, 56.0 - p.x);
+  }
+  EXPECT_GT(p.z, 23.0) << "it climbed " << p.z - 20.0 << " m in 5 s";
+  EXPECT_GT(closest_wall_m, pf.radius_m);
+  EXPECT_GT(Distance(p, other), 2.0 * pf.radius_m);
+}
+
 TEST(AvoidanceTest, NeverExceedsTheProfileLimits) {
   engine::Rng rng(11);
   for (const std::string name : {"quadrotor", "fixed_wing", "hovering_auv", "torpedo_auv"}) {
