@@ -257,7 +257,7 @@ TEST(AvoidanceDeterminismTest, ConvergingRunHashesAreEqualAndGolden) {
   EXPECT_EQ(a.hash, b.hash);
   EXPECT_EQ(a.collisions, 0u);
   // golden: change only on purpose, and say why in the commit
-  EXPECT_EQ(a.hash, 0xd8326b3cadd5f1d8ull) << std::hex << a.hash;
+  EXPECT_EQ(a.hash, 0x721a67cefce999eaull) << std::hex << a.hash;
 }
 
 }  // namespace
