@@ -19,7 +19,10 @@ namespace {
 
 // staging folders are hidden siblings: .NAME.swarm3d-PID-N
 std::string StagingPrefix(const fs::path& final_dir) {
-  return "." + final_dir.filename().string() + ".swarm3d-";
+  std::string prefix = ".";  // appended, not "." + name + ...: GCC 12 warns falsely (-Wrestrict)
+  prefix += final_dir.filename().string();
+  prefix += ".swarm3d-";
+  return prefix;
 }
 
 // a staging folder whose process is gone was left by a kill or a crash
