@@ -5,6 +5,7 @@ add_library(swarm3d_scenarios STATIC
   output.cpp
   output_dir.cpp
   loader.cpp
+  yaml_section.cpp
   runner.cpp
   cmd_run.cpp
   cmd_grids.cpp
