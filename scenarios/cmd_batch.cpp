@@ -11,6 +11,7 @@
 #include "scenarios/commands.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
+#include "scenarios/output_dir.h"
 
 namespace swarm3d::scenarios {
 namespace {
@@ -63,6 +64,7 @@ int CmdBatch(int argc, char** argv) {
       } else if (args.Value("--vary", value)) {
         vary.push_back(value);
       } else if (args.Value("--out", value)) {
+        if (value.empty()) throw UsageError("--out needs a folder");
         out_dir = value;
       } else if (args.Value("--format", value)) {
         format = ParseFormat(value);
@@ -85,16 +87,18 @@ int CmdBatch(int argc, char** argv) {
 
   BatchResult result;
   try {
-    // the output folder must be writable before hours of trials run
+    // the output folder must be writable before hours of trials run; it is written as a unit
+    // (a staging folder swapped in when complete), so it never mixes two batches
     const Scenario probe = LoadScenarioFile(spec.path, spec.sets);
     const std::filesystem::path dir =
         out_dir.empty() ? std::filesystem::path("out") / probe.name / "batch" : std::filesystem::path(out_dir);
-    EnsureWritableDir(dir);
+    StagedOutputDir staged(dir);
     result = RunBatch(spec);
     const std::vector<VariantSummary> summaries = SummarizeBatch(result);
-    WriteFileAtomic(dir / "trials.csv", TrialsCsv(result));
+    WriteFileAtomic(staged.staging() / "trials.csv", TrialsCsv(result));
     const std::string json = BatchSummaryJson(result, summaries);
-    WriteFileAtomic(dir / "summary.json", json);
+    WriteFileAtomic(staged.staging() / "summary.json", json);
+    staged.Commit();
     std::cout << (format == Format::kJson ? json : BatchTable(summaries));
     size_t failures = 0;
     for (const TrialRecord& t : result.trials) {

@@ -7,6 +7,7 @@
 #include "scenarios/commands.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
+#include "scenarios/output_dir.h"
 #include "scenarios/tune.h"
 
 namespace swarm3d::scenarios {
@@ -90,6 +91,7 @@ int CmdTune(int argc, char** argv) {
         ParseSet(value);
         spec.sets.push_back(value);
       } else if (args.Value("--out", value)) {
+        if (value.empty()) throw UsageError("--out needs a folder");
         out_dir = value;
       } else if (args.Value("--format", value)) {
         format = ParseFormat(value);
@@ -119,13 +121,14 @@ int CmdTune(int argc, char** argv) {
     const Scenario probe = LoadScenarioFile(spec.path, spec.sets);
     const std::filesystem::path dir =
         out_dir.empty() ? std::filesystem::path("out") / probe.name / "tune" : std::filesystem::path(out_dir);
-    EnsureWritableDir(dir);
+    StagedOutputDir staged(dir);  // written as a unit, like run's and batch's
     const TuneResult result = RunTune(spec);
-    WriteFileAtomic(dir / "candidates.csv", CandidatesCsv(spec.params, result));
+    WriteFileAtomic(staged.staging() / "candidates.csv", CandidatesCsv(spec.params, result));
     std::vector<std::string> best_sets = spec.sets;
     const auto candidate_sets = CandidateSets(spec.params, result.candidates.front().values);
     best_sets.insert(best_sets.end(), candidate_sets.begin(), candidate_sets.end());
-    WriteFileAtomic(dir / "best.yaml", ScenarioYamlWithSets(spec.path, best_sets));
+    WriteFileAtomic(staged.staging() / "best.yaml", ScenarioYamlWithSets(spec.path, best_sets));
+    staged.Commit();
     if (format == Format::kJson) {
       std::cout << CandidatesJson(spec.params, result, spec.objective);
     } else {

@@ -157,6 +157,24 @@ TEST_F(CmdRunTest, OutputFolderHoldsExactlyOneRun) {
   EXPECT_EQ(Swarm3d("run ok.yaml --quiet --out .", err), 1);
 }
 
+// batch writes its folder as a unit too: a rerun replaces it whole, a foreign folder is refused,
+// and an empty --out is a usage error (it used to mean the default folder)
+TEST_F(CmdRunTest, BatchFolderHoldsExactlyOneBatch) {
+  Write("ok.yaml", "name: ok\nvehicles: {count: 2}\nstop: {max_rounds: 2}\n");
+  std::string err;
+  ASSERT_EQ(Swarm3d("batch ok.yaml --trials 2 --quiet --out b", err), 0) << err;
+  Write("b/trials.csv", "stale\n");
+  ASSERT_EQ(Swarm3d("batch ok.yaml --trials 3 --quiet --out b", err), 0) << err;
+  const std::string csv = ReadAll(dir_ / "b" / "trials.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header + 3 trials
+  EXPECT_EQ(Entries(), 2);  // ok.yaml and b
+  fs::create_directories(dir_ / "mine");
+  Write("mine/notes.txt", "keep me\n");
+  EXPECT_EQ(Swarm3d("batch ok.yaml --trials 1 --quiet --out mine", err), 1);
+  EXPECT_EQ(ReadAll(dir_ / "mine" / "notes.txt"), "keep me\n");
+  EXPECT_EQ(Swarm3d("batch ok.yaml --trials 1 --quiet --out ''", err), 2);
+}
+
 // SIGTERM (and SIGINT) stop a run at the next tick; the folder then holds that run, complete,
 // with stop_reason "interrupted" and exit 130. SIGKILL leaves the previous run whole; the next
 // run removes the staging folder the killed one left.
