@@ -31,8 +31,6 @@ constexpr double kOncomingFloor = 0.1;
 constexpr double kSameWayCos = 0.5;
 // walls are avoided over this many avoidance horizons (nothing reciprocates)
 constexpr double kWallHorizons = 2.0;
-// share of a_max a hovering vehicle counts on to brake before a wall
-constexpr double kBrakingShare = 0.9;
 // speed along the heading judges a plane kept when it is broken by less than this, m/s: a
 // vehicle held exactly at a wall's clearance (where guidance puts goals near walls) has a plane
 // asking it to part at 1e-13 m/s, which a heading a hair toward the wall cannot give at any speed
@@ -122,16 +120,9 @@ size_t Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) co
   for (const engine::WallSighting& w : o.walls) {
     const double clearance_m = profile_.radius_m + WallClearance();
     const double room_m = w.distance_m - clearance_m;
-    // ⟨n, v⟩ ≥ −room/τ: approach the wall no faster than it can be reached within the horizon.
-    // A vehicle that can hover may also come in as fast as it can still brake to a stop in the
-    // room left, ⟨n, v⟩ ≥ −√(2·a_max·room) (a tenth of a_max kept for the tick's lag): the
-    // linear limit alone made every goal by a wall an exponential crawl (search rounds took
-    // 1.6× as long). Inside the clearance already: back off within the parting time
-    double approach_m_s = room_m / (kWallHorizons * horizon_s_);
-    if (profile_.v_min_m_s <= 0.0 && room_m > 0.0) {
-      approach_m_s = std::max(approach_m_s, std::sqrt(2.0 * kBrakingShare * profile_.a_max_m_s2 * room_m));
-    }
-    const double limit_m_s = room_m >= 0.0 ? -approach_m_s
+    // ⟨n, v⟩ ≥ −room/τ: approach the wall no faster than it can be reached within the horizon
+    // inside the clearance already: back off within the parting time
+    const double limit_m_s = room_m >= 0.0 ? -room_m / (kWallHorizons * horizon_s_)
                                            : -room_m / std::max(dt_s_, kPartingHorizons * horizon_s_);
     planes_.push_back({w.inward_normal * limit_m_s, w.inward_normal});
   }
