@@ -120,6 +120,22 @@ TEST(AvoidanceTest, ClimbsBesideAWallAtThePitchLimit) {
   EXPECT_GT(Distance(p, other), 2.0 * pf.radius_m);
 }
 
+// The same climb seen in one tick: the safe velocity is steeper than the pitch limit, so the
+// heading's horizontal part decides where the vehicle can go. Pointing at the wall it may not
+// move; the filter must yaw that part away from the wall (holding the yaw left it there).
+TEST(AvoidanceTest, SteeperThanThePitchLimitTurnsTheHeadingOffTheWall) {
+  const VehicleProfile& pf = Profile("quadrotor");
+  const Avoidance a = Filter("quadrotor");
+  std::vector<ProximitySighting> others = {{{-1.1, 0.0, 1.9}, {0, 0, 0}, pf.radius_m}};
+  std::vector<WallSighting> walls = {{{-1, 0, 0}, 0.6}};
+  Observation o = Flying(0.0, others, walls);
+  o.self.pose.yaw_rad = 0.0;  // horizontal part toward the wall at +x
+  o.self.pose.pitch_rad = -pf.pitch_limit_rad;
+  const Vec3 intended{0.0, 0.0, 5.0};  // straight up
+  const Command c = a.Filter(o, Command{0.04, 0, 0}, &intended, 14.0);
+  EXPECT_GT(std::abs(c.yaw_rate_rad_s), 0.5 * pf.r_max_rad_s) << "it must turn";
+}
+
 TEST(AvoidanceTest, NeverExceedsTheProfileLimits) {
   engine::Rng rng(11);
   for (const std::string name : {"quadrotor", "fixed_wing", "hovering_auv", "torpedo_auv"}) {
