@@ -40,6 +40,14 @@ if(SWARM3D_BUILD_RENDER)
 endif()
 add_subdirectory(scenarios)
 
+# `cmake --install`: the program, and find_package(swarm3d) with swarm3d_add_scenario_tests
+include(GNUInstallDirs)
+include(cmake/Swarm3dScenarioTests.cmake)
+install(TARGETS swarm3d EXPORT swarm3dTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT swarm3dTargets NAMESPACE swarm3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarm3d)
+install(FILES cmake/swarm3dConfig.cmake cmake/Swarm3dScenarioTests.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarm3d)
+
 if(SWARM3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -13,6 +13,7 @@
 
 #include "controllers/agent.h"
 #include "controllers/params.h"
+#include "controllers/summary.h"
 #include "engine/overlay.h"
 #include "engine/snapshot.h"
 #include "engine/world_config.h"
@@ -21,10 +22,6 @@ namespace swarm3d::controllers {
 
 using engine::Overlay;
 using engine::OverlayPoint;
-
-using SummaryValue = std::variant<bool, int64_t, double, std::string, std::vector<double>>;
-/// Algorithm-specific summary.json entries, in order.
-using Summary = std::vector<std::pair<std::string, SummaryValue>>;
 
 /// What an algorithm is told about the run it is part of (the deployment, not the world state).
 struct RunContext {

@@ -341,6 +341,8 @@ CoverageAlgorithm::CoverageAlgorithm(const SpreadParams& params, TargetVertices 
   engine::Rng rng(run.world.seed, run.world.trial, engine::StreamKind::kEvaluator, 0);
   samples_m_.reserve(kCoveredSamples);
   for (int i = 0; i < kCoveredSamples; ++i) samples_m_.push_back(rng.InBox(run.world.region));
+  // every intruder is undetected (−1) until a round has seen it
+  intruder_detect_s_.assign(run.world.targets.intruder_count, -1.0);
 }
 
 RoundRule CoverageAlgorithm::Rounds() const {

@@ -6,6 +6,11 @@ add_library(swarm3d_scenarios STATIC
   output_dir.cpp
   loader.cpp
   yaml_section.cpp
+  expect_schema.cpp
+  expect.cpp
+  work_pool.cpp
+  check.cpp
+  cmd_check.cpp
   runner.cpp
   cmd_run.cpp
   cmd_grids.cpp
@@ -29,3 +34,4 @@ add_library(swarm3d::scenarios ALIAS swarm3d_scenarios)
 
 add_executable(swarm3d main.cpp)
 target_link_libraries(swarm3d PRIVATE swarm3d::scenarios)
+add_executable(swarm3d::swarm3d ALIAS swarm3d)

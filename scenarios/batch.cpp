@@ -1,19 +1,16 @@
 #include "scenarios/batch.h"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "scenarios/cli.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
 #include "scenarios/runner.h"
+#include "scenarios/work_pool.h"
 
 namespace swarm3d::scenarios {
 namespace {
@@ -148,43 +145,25 @@ BatchResult RunBatch(const BatchSpec& spec) {
   result.trials.resize(total);
 
   // each job writes only its own slot, so the result is the same for any number of workers
-  std::atomic<size_t> next{0};
-  std::atomic<size_t> done{0};
-  auto worker = [&] {
-    for (size_t job = next++; job < total; job = next++) {
-      const size_t v = job / spec.trials;
-      TrialRecord& record = result.trials[job];
-      Scenario scenario = scenarios[v];
-      scenario.world.trial += job % spec.trials;
-      record.variant = v;
-      record.trial = scenario.world.trial;
-      record.seed = scenario.world.seed;
-      try {
-        RunResult run = spec.run ? spec.run(scenario) : RunScenario(scenario, NoFrames());
-        record.summary = std::move(run.summary);
-        record.ok = true;
-      } catch (const std::exception& e) {
-        record.error = e.what();
-      }
-      ++done;
-    }
-  };
-  const unsigned jobs = std::max(1u, std::min<unsigned>(spec.jobs, static_cast<unsigned>(total)));
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<std::thread> pool;
-  for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  // the calling thread only reports while the pool works
-  while (spec.progress && done.load() < total) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (done.load() < total) spec.progress(done.load(), total, elapsed);
-  }
-  for (auto& t : pool) t.join();
-  if (spec.progress) {
-    spec.progress(total, total,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
+  RunJobs(
+      total, spec.jobs,
+      [&](size_t job) {
+        const size_t v = job / spec.trials;
+        TrialRecord& record = result.trials[job];
+        Scenario scenario = scenarios[v];
+        scenario.world.trial += job % spec.trials;
+        record.variant = v;
+        record.trial = scenario.world.trial;
+        record.seed = scenario.world.seed;
+        try {
+          RunResult run = spec.run ? spec.run(scenario) : RunScenario(scenario, NoFrames());
+          record.summary = std::move(run.summary);
+          record.ok = true;
+        } catch (const std::exception& e) {
+          record.error = e.what();
+        }
+      },
+      spec.progress);
   return result;
 }
 

@@ -1,9 +1,12 @@
 #include "scenarios/cli.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 namespace swarm3d::scenarios {
@@ -127,5 +130,20 @@ unsigned ParseJobs(std::string_view text) {
 }
 
 unsigned DefaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+void PrintPoolProgress(std::string_view command, std::string_view unit, size_t done, size_t total,
+                       double elapsed_s) {
+  static const bool tty = isatty(fileno(stderr)) != 0;
+  static double last_s = -1e9;
+  const double every_s = tty ? 0.5 : 10.0;
+  if (done < total && elapsed_s - last_s < every_s) return;
+  last_s = elapsed_s;
+  const double eta = done > 0 ? elapsed_s * static_cast<double>(total - done) / done : 0.0;
+  std::fprintf(stderr, "%s%.*s: %zu/%zu %.*s  %.1f s elapsed  ETA %.0f s   %s", tty ? "\r" : "",
+               static_cast<int>(command.size()), command.data(), done, total,
+               static_cast<int>(unit.size()), unit.data(), elapsed_s, eta,
+               tty && done < total ? "" : "\n");
+  std::fflush(stderr);
+}
 
 }  // namespace swarm3d::scenarios

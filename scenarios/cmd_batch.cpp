@@ -1,8 +1,5 @@
 // `swarm3d batch FILE --trials N [--jobs J] [--set k=v]... [--vary k=v1,v2,...]... [--out DIR]
 // [--format table|json] [--quiet]`: seeded trials in a worker pool, trials.csv + summary.json.
-#include <unistd.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -22,19 +19,6 @@ constexpr const char* kBatchUsage =
     "Runs N seeded trials (trial t uses the scenario's seed with trial index t) of every variant,\n"
     "J at a time (default: the number of cores); results are identical whatever J.\n"
     "Writes DIR/trials.csv and DIR/summary.json (default DIR out/<name>/batch/).\n";
-
-// a line about twice a second on a terminal (rewritten in place), every 10 s into a log
-void PrintProgress(size_t done, size_t total, double elapsed_s) {
-  static const bool tty = isatty(fileno(stderr)) != 0;
-  static double last_s = -1e9;
-  const double every_s = tty ? 0.5 : 10.0;
-  if (done < total && elapsed_s - last_s < every_s) return;
-  last_s = elapsed_s;
-  const double eta = done > 0 ? elapsed_s * static_cast<double>(total - done) / done : 0.0;
-  std::fprintf(stderr, "%sbatch: %zu/%zu trials  %.1f s elapsed  ETA %.0f s   %s", tty ? "\r" : "",
-               done, total, elapsed_s, eta, tty && done < total ? "" : "\n");
-  std::fflush(stderr);
-}
 
 }  // namespace
 
@@ -83,7 +67,11 @@ int CmdBatch(int argc, char** argv) {
     std::cerr << "swarm3d: " << e.what() << "\n" << kBatchUsage;
     return 2;
   }
-  if (!quiet) spec.progress = PrintProgress;
+  if (!quiet) {
+    spec.progress = [](size_t done, size_t total, double elapsed_s) {
+      PrintPoolProgress("batch", "trials", done, total, elapsed_s);
+    };
+  }
 
   BatchResult result;
   try {

@@ -11,6 +11,7 @@ int CmdGrids(int argc, char** argv);       ///< swarm3d grids --region LX,LY,LZ 
 int CmdBatch(int argc, char** argv);       ///< swarm3d batch FILE --trials N [...]
 int CmdTune(int argc, char** argv);        ///< swarm3d tune FILE --param k=lo:hi [...]
 int CmdReproduce(int argc, char** argv);   ///< swarm3d reproduce [--trials N] [--out DIR]
+int CmdCheck(int argc, char** argv);       ///< swarm3d check PATH... [--junit FILE]
 int CmdAlgorithms(int argc, char** argv);  ///< swarm3d algorithms: names, params and docs
 
 /// Prints a command's failure as one line and returns its exit status: 2 for a bad scenario

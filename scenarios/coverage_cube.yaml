@@ -36,3 +36,14 @@ algorithm:
 stop:
   max_rounds: 2000
   max_seconds: 20000
+
+# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials:
+# rounds_to_full 54-484.
+expect:
+  success: true
+  occupancy: {min: 1}
+  rounds_to_full: {max: 600}
+  collisions: 0
+  wall_contacts: 0
+  round_timeouts: 0
+  min_separation_m: {min: 0.15}   # surface gap (m); the margin kept is 0.3

@@ -45,3 +45,15 @@ stop:
 render:
   every_seconds: 0.5       # a frame every half simulated second (rounds are every 0.01 s)
   camera: follow           # the region is large; keep the formation in view
+
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
+# all converged, max_error_m 0.053-0.109, time_to_converge_s 9.3-27.6.
+expect:
+  seeds: 10
+  success_rate: 1
+  max_error_m: {max: 0.15}
+  time_to_converge_s: {max: 40}
+  collisions: 0
+  wall_contacts: 0
+  round_timeouts: 0
+  min_separation_m: {min: 0.15}   # surface gap (m); the margin kept is 0.3

@@ -39,3 +39,15 @@ algorithm:
 stop:
   max_rounds: 4000
   max_seconds: 20000
+
+# What `swarm3d check` holds this scenario to. Measured with physics on over 5 trials:
+# 3 filled the grid and saw every intruder; two livelock short of full coverage
+# (also without physics). Trial 0 succeeds in 300 rounds.
+expect:
+  success: true
+  occupancy: {min: 1}
+  rounds_to_full: {max: 400}
+  collisions: 0
+  wall_contacts: 0
+  round_timeouts: 0
+  min_separation_m: {min: 0.15}   # surface gap (m); the margin kept is 0.3

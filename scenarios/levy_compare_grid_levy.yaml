@@ -41,3 +41,14 @@ algorithm:
 stop:
   max_rounds: 8000
   max_seconds: 200000
+
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
+# all 3 targets found, seconds_to_find_all 248-12500.
+expect:
+  success: true
+  targets_found: 3
+  seconds_to_find_all: {max: 15000}
+  collisions: 0
+  wall_contacts: 0
+  round_timeouts: 0
+  min_separation_m: {min: 0.15}   # surface gap (m); the margin kept is 0.3

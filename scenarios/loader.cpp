@@ -61,6 +61,7 @@
 //   render.orbit_speed                    number, deg per sim second   2
 //   render.sensing, .links, .grid, .trails, .video   bool     true, true, true, true, false
 //   render.trail_length                   integer in [1, 100000]       60
+//   expect.*                              what `swarm3d check` requires of the runs (expect_schema.cpp)
 #include "scenarios/loader.h"
 
 #include <yaml-cpp/yaml.h>
@@ -73,11 +74,14 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <system_error>
 
 #include "engine/vehicle_profile.h"
 #include "scenarios/cli.h"
+#include "scenarios/expect_schema.h"
+#include "scenarios/runner.h"
 #include "scenarios/yaml_section.h"
 
 namespace swarm3d::scenarios {
@@ -464,7 +468,13 @@ void LoadAlgorithm(const Section& root, std::span<const controllers::AlgorithmIn
   const auto& t = scenario.world.targets;
   run.targets_total = t.static_count + t.moving_count + t.intruder_count;
   try {
-    info->make(scenario.algorithm.params, run);
+    // a fresh algorithm's summary has every key a run's will have
+    const std::unique_ptr<controllers::Algorithm> algorithm =
+        info->make(scenario.algorithm.params, run);
+    scenario.summary_prototype = CommonSummaryPrototype();
+    if (algorithm != nullptr) {
+      for (auto& entry : algorithm->Summarize()) scenario.summary_prototype.push_back(entry);
+    }
   } catch (const controllers::ParamError& e) {
     s.Fail(e.key, e.what());
   } catch (const std::exception& e) {
@@ -525,7 +535,7 @@ Scenario LoadTree(const Context& ctx, const YAML::Node& doc,
   const Section root(ctx, doc, "", top,
                      {"name", "seed", "trial", "dt", "region", "wall_thickness", "guidance",
                       "vehicles", "comms", "sensing", "targets", "algorithm", "stop", "output",
-                      "render"});
+                      "render", "expect"});
   std::string stem = std::filesystem::path(ctx.file).stem().string();
   if (!IsSafeName(stem)) stem = scenario.name;
   scenario.name = root.String("name", stem);
@@ -561,6 +571,7 @@ Scenario LoadTree(const Context& ctx, const YAML::Node& doc,
   scenario.output.metrics = output.Bool("metrics", true);
 
   LoadRender(root, scenario.render);
+  scenario.expect = LoadExpect(root, scenario.algorithm.name, scenario.summary_prototype);
   return scenario;
 }
 

@@ -19,6 +19,8 @@ constexpr Subcommand kSubcommands[] = {
     {"algorithms", swarm3d::scenarios::CmdAlgorithms,
      "list the algorithms with their parameters and defaults"},
     {"batch", swarm3d::scenarios::CmdBatch, "run many seeded trials; trials.csv and statistics"},
+    {"check", swarm3d::scenarios::CmdCheck,
+     "run the scenarios with an expect: block as tests; exit 1 on a failed expectation"},
     {"tune", swarm3d::scenarios::CmdTune, "tune scenario parameters for a summary metric"},
     {"reproduce", swarm3d::scenarios::CmdReproduce,
      "run the thesis's experiments; REPORT.md beside the thesis's tables"},

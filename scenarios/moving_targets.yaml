@@ -41,3 +41,14 @@ algorithm:
 stop:
   max_rounds: 8000
   max_seconds: 200000
+
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
+# both moving targets found, rounds_to_find_all 19-353.
+expect:
+  success: true
+  targets_found: 2
+  rounds_to_find_all: {max: 500}
+  collisions: 0
+  wall_contacts: 0
+  round_timeouts: 0
+  min_separation_m: {min: 0.15}   # surface gap (m); the margin kept is 0.3

@@ -38,3 +38,14 @@ render:
   size: [1280, 720]
   every_rounds: 1        # one frame per round (2 per simulated second)
   camera: orbit
+
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
+# 49 met (time_to_meet_s 9-14.5 s); in one the vehicles never formed a connected network.
+expect:
+  seeds: 10
+  success_rate: {min: 0.9}
+  time_to_meet_s: {median: {max: 15}}
+  collisions: 0
+  wall_contacts: 0
+  round_timeouts: 0
+  min_separation_m: {min: 0.15}   # surface gap (m); the margin kept is 0.3

@@ -114,6 +114,18 @@ const std::vector<std::string>& CommonColumns() {
   return kColumns;
 }
 
+const controllers::Summary& CommonSummaryPrototype() {
+  // the keys RunScenario writes below, in its order (runner_test holds the two together)
+  static const controllers::Summary kPrototype = {
+      {"scenario", std::string()},   {"seed", int64_t{0}},          {"trial", int64_t{0}},
+      {"version", std::string()},    {"success", false},            {"rounds", int64_t{0}},
+      {"sim_time_s", 0.0},           {"wall_time_s", 0.0},          {"path_length_m", 0.0},
+      {"collisions", int64_t{0}},    {"wall_contacts", int64_t{0}}, {"min_separation_m", 0.0},
+      {"round_timeouts", int64_t{0}}, {"stop_reason", std::string()},
+  };
+  return kPrototype;
+}
+
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const Clock::time_point wall_start = Clock::now();
   const engine::WorldConfig& config = scenario.world;

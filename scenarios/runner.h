@@ -52,6 +52,10 @@ struct RunResult {
 /// The metrics.csv columns every run has, before the algorithm's own.
 const std::vector<std::string>& CommonColumns();
 
+/// The summary.json entries every run has, before the algorithm's own: keys in order, each with
+/// a value of its type (the values themselves mean nothing).
+const controllers::Summary& CommonSummaryPrototype();
+
 /// Runs the scenario to its stop rule. Throws std::runtime_error (or ParamError) on failure.
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
 

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "controllers/params.h"
+#include "controllers/summary.h"
 #include "engine/world_config.h"
 #include "render/render_spec.h"
 
@@ -20,6 +22,33 @@ struct AlgorithmSpec {
 struct StopSpec {
   uint64_t max_rounds = 1000;
   double max_seconds = 600.0;  ///< simulated seconds
+};
+
+/// One expectation of an `expect:` block on a summary key (scenarios/expect.h checks it).
+struct Expectation {
+  enum class Kind {
+    kEquals,       ///< every trial's value equals `equals` (bools, integers, strings, numbers)
+    kEachBound,    ///< every trial's value lies in [min, max]
+    kStatistic,    ///< a statistic of the values over the trials lies in [min, max]
+    kSuccessRate,  ///< the share of trials with success lies in [min, max]
+  };
+  enum class Statistic { kMean, kMedian, kSd, kQuantile };
+
+  std::string key;  ///< a summary.json key, or "success_rate"
+  Kind kind = Kind::kEquals;
+  controllers::SummaryValue equals;  ///< kEquals: of the summary value's type
+  Statistic statistic = Statistic::kMean;
+  double quantile = 0.5;  ///< kQuantile: in [0, 1]
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  int line = 0;  ///< where the expectation is written (0: from --set)
+};
+
+/// A scenario's `expect:` block: what its runs must show for the scenario to pass `swarm3d check`.
+struct ExpectSpec {
+  uint64_t seeds = 0;  ///< trials world.trial + 0 … seeds − 1; 0 = no expect: block
+  std::vector<Expectation> items;
+  bool present() const { return seeds > 0; }
 };
 
 struct OutputSpec {
@@ -38,6 +67,9 @@ struct Scenario {
   StopSpec stop;
   OutputSpec output;
   RenderSpec render;
+  ExpectSpec expect;
+  /// The entries a run's summary.json will have, with values of their types (not of a run).
+  controllers::Summary summary_prototype;
 };
 
 }  // namespace swarm3d::scenarios

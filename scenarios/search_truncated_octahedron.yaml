@@ -41,3 +41,16 @@ algorithm:
 stop:
   max_rounds: 1500
   max_seconds: 20000
+
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
+# every target found, the stop correct, rounds_to_stop 16-145, grids agreed within 0.24 m.
+expect:
+  success: true
+  targets_found: 2
+  stop_correct: true
+  rounds_to_stop: {max: 200}
+  grid_mismatch_m: {max: 0.3}
+  collisions: 0
+  wall_contacts: 0
+  round_timeouts: 0
+  min_separation_m: {min: 0.15}   # surface gap (m); the margin kept is 0.3

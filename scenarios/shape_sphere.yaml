@@ -35,3 +35,14 @@ algorithm:
 stop:
   max_rounds: 3000
   max_seconds: 20000
+
+# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials:
+# rounds_to_full 24-32, no vehicle off the shape.
+expect:
+  success: true
+  off_shape_vehicles: 0
+  rounds_to_full: {max: 60}
+  collisions: 0
+  wall_contacts: 0
+  round_timeouts: 0
+  min_separation_m: {min: 0.15}   # surface gap (m); the margin kept is 0.3

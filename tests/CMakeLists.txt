@@ -54,6 +54,27 @@ swarm3d_add_test(cmd_run_test SOURCES scenarios/cmd_run_test.cpp LIBS swarm3d::s
 target_compile_definitions(cmd_run_test PRIVATE SWARM3D_BINARY="$<TARGET_FILE:swarm3d>")
 add_dependencies(cmd_run_test swarm3d)
 
+# `expect:` blocks and `swarm3d check`
+swarm3d_add_test(expect_test SOURCES scenarios/expect_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(check_test SOURCES scenarios/check_test.cpp LIBS swarm3d::scenarios)
+target_compile_definitions(check_test PRIVATE SWARM3D_BINARY="$<TARGET_FILE:swarm3d>")
+add_dependencies(check_test swarm3d)
+# the CMake helper users call, on fixtures: one passes, one must fail
+swarm3d_add_scenario_tests(FILES data/check/rendezvous_meets.yaml PREFIX "check_helper.")
+swarm3d_add_scenario_tests(FILES data/check/rendezvous_too_strict.yaml PREFIX "check_helper.")
+set_tests_properties(check_helper.rendezvous_too_strict PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAIL  [^ ]*rendezvous_too_strict.yaml  rounds = [0-9]+ \\(max 1\\)")
+# the README's recipe: install, find_package(swarm3d) in another project, its ctest
+add_test(NAME check_helper.installed_in_another_project
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/external_project
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/external_project.cmake)
+# every shipped scenario held to its expectations, with the JUnit report CI systems read
+add_test(NAME swarm3d_check_scenarios
+  COMMAND swarm3d check ${PROJECT_SOURCE_DIR}/scenarios --quiet --jobs 2
+          --junit ${CMAKE_CURRENT_BINARY_DIR}/junit/scenarios.xml)
+set_tests_properties(swarm3d_check_scenarios PROPERTIES PROCESSORS 2 TIMEOUT 1500 LABELS scenario)
+
 # render/: the OSMesa renderer (headless; llvmpipe)
 if(SWARM3D_BUILD_RENDER)
   swarm3d_add_test(render_camera_test SOURCES render/camera_test.cpp LIBS swarm3d::render)

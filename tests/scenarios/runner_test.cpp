@@ -88,6 +88,32 @@ TEST(Runner, SummaryStartsWithTheCommonKeysInOrder) {
   EXPECT_FALSE(std::get<bool>(At(r.summary, "success")));
 }
 
+// `expect:` blocks are checked at load against the prototype; it must be what runs report
+TEST(Runner, EveryShippedScenarioReportsExactlyItsPrototypesKeysAndTypes) {
+  const fs::path dir = fs::path(std::getenv("SWARM3D_SOURCE_DIR")) / "scenarios";
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    Warnings warnings;
+    const Scenario scenario = LoadScenarioFile(entry.path().string(), {"stop.max_rounds=2"},
+                                               &warnings);
+    const RunResult r = RunScenario(scenario);
+    ASSERT_EQ(r.summary.size(), scenario.summary_prototype.size()) << entry.path();
+    for (size_t i = 0; i < r.summary.size(); ++i) {
+      EXPECT_EQ(r.summary[i].first, scenario.summary_prototype[i].first) << entry.path();
+      EXPECT_EQ(r.summary[i].second.index(), scenario.summary_prototype[i].second.index())
+          << entry.path() << " " << r.summary[i].first;
+    }
+    // the common part is the runner's own prototype
+    const controllers::Summary& common = CommonSummaryPrototype();
+    for (size_t i = 0; i < common.size(); ++i) {
+      EXPECT_EQ(r.summary[i].first, common[i].first);
+    }
+  }
+  EXPECT_GE(files, 20);
+}
+
 TEST(Runner, StopsWhenEveryVehicleHasFailed) {
   const RunResult r = RunScenario(Rendezvous(
       {"vehicles.count=2", "vehicles.placement={positions: [[10, 50, 50], [90, 50, 50]]}",

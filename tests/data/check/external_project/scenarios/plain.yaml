@@ -1,0 +1,2 @@
+name: no_expectations
+vehicles: {count: 2}
