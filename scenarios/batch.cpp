@@ -74,8 +74,13 @@ std::string CsvField(const std::string& text) {
 
 std::vector<Variant> ExpandVariants(const std::vector<std::string>& vary) {
   std::vector<Variant> variants(1);
+  std::vector<std::string> keys;
   for (const std::string& spec : vary) {
     const SetOverride base = ParseSet(spec);
+    if (std::find(keys.begin(), keys.end(), base.key) != keys.end()) {
+      throw UsageError("--vary " + base.key + " is given twice; list all its values in one --vary");
+    }
+    keys.push_back(base.key);
     const std::vector<std::string> values = SplitCommas(base.value);
     for (const auto& v : values) {
       if (v.empty()) throw UsageError("--vary " + spec + ": empty value in the list");

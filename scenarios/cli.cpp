@@ -118,6 +118,11 @@ void ParseSize(std::string_view text, int& width, int& height) {
 uint64_t ParseTrials(std::string_view text) {
   const uint64_t trials = ParseUint(text, "--trials");
   if (trials == 0) throw UsageError("--trials: must be at least 1");
+  // each trial keeps its summary in memory; a million is days of runs already
+  if (trials > kMaxTrials) {
+    throw UsageError("--trials: at most " + std::to_string(kMaxTrials) + " (got " +
+                     std::string(text) + ")");
+  }
   return trials;
 }
 

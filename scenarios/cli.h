@@ -54,7 +54,9 @@ Format ParseFormat(std::string_view text);
 uint64_t ParseUint(std::string_view text, std::string_view what);
 /// A whole finite number; `what` names it in the error.
 double ParseNumber(std::string_view text, std::string_view what);
-/// --trials N: a whole number of at least 1.
+/// The most trials one command runs (over all its variants).
+constexpr uint64_t kMaxTrials = 1000000;
+/// --trials N: a whole number in [1, kMaxTrials].
 uint64_t ParseTrials(std::string_view text);
 /// --jobs J: worker threads, 1..256.
 unsigned ParseJobs(std::string_view text);

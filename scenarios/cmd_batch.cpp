@@ -63,6 +63,11 @@ int CmdBatch(int argc, char** argv) {
     if (spec.path.empty()) throw UsageError("batch: no scenario FILE given");
     if (!have_trials) throw UsageError("batch: --trials N is required");
     spec.variants = ExpandVariants(vary);
+    if (spec.trials > kMaxTrials / spec.variants.size()) {
+      throw UsageError("batch: " + std::to_string(spec.variants.size()) + " variants x " +
+                       std::to_string(spec.trials) + " trials is more than " +
+                       std::to_string(kMaxTrials) + " runs");
+    }
   } catch (const UsageError& e) {
     std::cerr << "swarm3d: " << e.what() << "\n" << kBatchUsage;
     return 2;

@@ -584,19 +584,13 @@ Scenario LoadScenarioString(const std::string& text, const std::string& display_
   Context ctx;
   ctx.file = display_name;
   ctx.warnings = warnings;
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
-    throw LoadError(display_name + ":" + std::to_string(line) + ": YAML syntax error: " + e.msg);
-  }
-  if (doc.IsNull() || !doc.IsDefined()) doc = YAML::Node(YAML::NodeType::Map);
+  YAML::Node doc = yaml_reader::ReadSingleDocument(ctx, text);
   if (!doc.IsMap()) {
     throw LoadError(display_name + ":" + std::to_string(doc.Mark().line + 1) +
                     ": expected a mapping of keys at the top level" + Got(doc));
   }
   for (const auto& set : sets) ApplySet(ctx, doc, set, ctx.set_paths);
+  yaml_reader::RefuseTagsAndDeepNesting(ctx, doc, "");
   Scenario scenario = LoadTree(ctx, doc, algorithms);
   return scenario;
 }
@@ -611,6 +605,15 @@ Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw LoadError(path + ": is a folder, not a scenario file");
+  }
+  // a device or a pipe would be read forever, and no scenario is megabytes long
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  if (!std::filesystem::exists(path, ec)) throw LoadError(path + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw LoadError(path + ": not a regular file (a scenario is a YAML file)");
+  }
+  if (std::filesystem::file_size(path, ec) > kMaxBytes) {
+    throw LoadError(path + ": larger than 16 MiB; not a scenario file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path + ": cannot open the file");

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cstdio>
 #include <sstream>
 #include <system_error>
 
@@ -13,16 +14,44 @@ std::string Short(double v) {
   return s.str();
 }
 
+std::string Printable(std::string_view text, size_t max_bytes) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= max_bytes) {
+      // back off to the start of a UTF-8 character
+      while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80) out.pop_back();
+      if (!out.empty() && (static_cast<unsigned char>(out.back()) & 0x80) != 0) out.pop_back();
+      return out + "…";
+    }
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "\\x%02x", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 std::string Describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return node.Tag() == "!" ? "\"" + node.Scalar() + "\"" : node.Scalar();
+  if (node.IsScalar()) {
+    const std::string text = Printable(node.Scalar());
+    return node.Tag() == "!" ? "\"" + text + "\"" : text;
+  }
   if (node.IsSequence()) {
     // short lists of scalars read best as written
     bool flat = node.size() <= 8;
     for (size_t i = 0; flat && i < node.size(); ++i) flat = node[i].IsScalar();
     if (!flat) return "a list of " + std::to_string(node.size());
     std::string out = "[";
-    for (size_t i = 0; i < node.size(); ++i) out += (i ? ", " : "") + node[i].Scalar();
+    for (size_t i = 0; i < node.size(); ++i) out += (i ? ", " : "") + Printable(node[i].Scalar(), 20);
     return out + "]";
   }
   return "a mapping";
@@ -48,6 +77,7 @@ size_t Levenshtein(const std::string& a, const std::string& b) {
 
 /// " (did you mean 'x'?)" for the closest candidate within a third of the word, else "".
 std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  if (word.size() > 64) return "";  // no key is that long, and the distance would cost
   const std::string* best = nullptr;
   size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
@@ -139,6 +169,59 @@ Vec3 ToVec3(const Context& ctx, const YAML::Node& node, const std::string& path)
 void CheckRange(const Context& ctx, const YAML::Node& node, const std::string& path,
                 double value, const Range& range) {
   if (!range.Contains(value)) ctx.Fail(node.Mark(), path, range.Describe() + Got(node));
+}
+
+// whole documents
+
+YAML::Node ReadSingleDocument(const Context& ctx, const std::string& text) {
+  const auto at_line = [&](int line) { return ctx.file + ":" + std::to_string(line) + ": "; };
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
+    // yaml-cpp's words for a flow or quote left open at the end
+    const std::string why = e.msg == "bad file" ? "the file ends inside an unclosed [, { or quote, or nests too deeply"
+                                                : Printable(e.msg, 120);
+    throw LoadError(at_line(line) + "YAML syntax error: " + why);
+  }
+  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull())) {
+    throw LoadError(at_line(1) + "holds no scenario (the file is empty or only comments); "
+                    "write at least its name, e.g. name: my_run");
+  }
+  if (docs.size() > 1) {
+    throw LoadError(at_line(docs[1].Mark().is_null() ? 1 : docs[1].Mark().line + 1) +
+                    "a second YAML document (after --- or ...); a scenario file holds one");
+  }
+  return docs[0];
+}
+
+void RefuseTagsAndDeepNesting(const Context& ctx, const YAML::Node& node, const std::string& path,
+                              int max_depth) {
+  // "?" is an untagged plain node, "!" a quoted scalar; anything else was written as a tag
+  const std::string& tag = node.Tag();
+  if (!tag.empty() && tag != "?" && tag != "!") {
+    constexpr std::string_view kCore = "tag:yaml.org,2002:";
+    const std::string shown =
+        tag.rfind(kCore, 0) == 0 ? "!!" + tag.substr(kCore.size()) : tag;
+    ctx.Fail(node.Mark(), path, "YAML tags are not read (got " + Printable(shown, 40) + "); write the value alone");
+  }
+  if (max_depth <= 0 && (node.IsMap() || node.IsSequence())) {
+    ctx.Fail(node.Mark(), path, "nested too deeply for a scenario");
+  }
+  if (node.IsMap()) {
+    for (const auto& pair : node) {
+      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "?";
+      RefuseTagsAndDeepNesting(ctx, pair.first, path, max_depth - 1);
+      RefuseTagsAndDeepNesting(ctx, pair.second,
+                               path.empty() ? Printable(key, 40) : path + "." + Printable(key, 40),
+                               max_depth - 1);
+    }
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      RefuseTagsAndDeepNesting(ctx, node[i], path + "[" + std::to_string(i) + "]", max_depth - 1);
+    }
+  }
 }
 
 }  // namespace swarm3d::scenarios::yaml_reader

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/types.h"
@@ -85,7 +86,10 @@ struct Context {
 
 // value descriptions and scalar conversions: each conversion fails at the node with its path
 
-/// A value as written ("nothing", a scalar, a short flat list, "a mapping").
+/// Text safe for a one-line error: control bytes escaped (\n, \x1b), cut to about max_bytes
+/// with "…" (never inside a UTF-8 character).
+std::string Printable(std::string_view text, size_t max_bytes = 60);
+/// A value as written ("nothing", a scalar, a short flat list, "a mapping"), printable.
 std::string Describe(const YAML::Node& node);
 /// " (got VALUE)" for an error line.
 std::string Got(const YAML::Node& node);
@@ -108,6 +112,13 @@ Vec3 ToVec3(const Context& ctx, const YAML::Node& node, const std::string& path)
 void CheckRange(const Context& ctx, const YAML::Node& node, const std::string& path,
                 double value, const Range& range);
 
+/// The one YAML document of a scenario's text: a LoadError for a syntax error, a file with no
+/// document (empty or only comments) and a second document ("---", or anything after "...").
+YAML::Node ReadSingleDocument(const Context& ctx, const std::string& text);
+/// Refuses tags (!!str 10, !custom) anywhere below node, and nesting deeper than max_depth.
+void RefuseTagsAndDeepNesting(const Context& ctx, const YAML::Node& node, const std::string& path,
+                              int max_depth = 32);
+
 /// One mapping of the file: checks its keys against the allowed set and reads typed values.
 class Section {
  public:
@@ -120,7 +131,7 @@ class Section {
       const YAML::Node key = pair.first;
       if (!key.IsScalar()) ctx.Fail(key.Mark(), path_, "keys must be names" + Got(key));
       const std::string name = key.Scalar();
-      const std::string key_path = PathOf(name);
+      const std::string key_path = PathOf(Printable(name, 40));
       if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end()) {
         ctx.Fail(key.Mark(), key_path, "unknown key" + DidYouMean(name, allowed_));
       }
@@ -136,9 +147,9 @@ class Section {
     return path_.empty() ? key : path_ + "." + key;
   }
   bool Has(const std::string& key) const { return Find(key) != nullptr; }
-  /// The value of key (undefined when absent).
+  /// The value of key (undefined when absent); a key written with no value is an error there.
   YAML::Node Value(const std::string& key) const {
-    const Entry* e = Find(key);
+    const Entry* e = FindValue(key);
     return e ? e->value : YAML::Node(YAML::NodeType::Undefined);
   }
   /// Where an error about key points: its value, or this section when the key is absent.
@@ -151,7 +162,7 @@ class Section {
   }
 
   double Number(const std::string& key, double fallback, const Range& range = {}) const {
-    const Entry* e = Find(key);
+    const Entry* e = FindValue(key);
     if (!e) return fallback;
     const double v = ToNumber(*ctx_, e->value, PathOf(key));
     CheckRange(*ctx_, e->value, PathOf(key), v, range);
@@ -159,7 +170,7 @@ class Section {
   }
   uint64_t Count(const std::string& key, uint64_t fallback, uint64_t min = 0,
                  uint64_t max = std::numeric_limits<int64_t>::max()) const {
-    const Entry* e = Find(key);
+    const Entry* e = FindValue(key);
     if (!e) return fallback;
     const int64_t v = ToInt(*ctx_, e->value, PathOf(key));
     if (v < 0 || static_cast<uint64_t>(v) < min || static_cast<uint64_t>(v) > max) {
@@ -172,16 +183,16 @@ class Section {
     return static_cast<uint64_t>(v);
   }
   bool Bool(const std::string& key, bool fallback) const {
-    const Entry* e = Find(key);
+    const Entry* e = FindValue(key);
     return e ? ToBool(*ctx_, e->value, PathOf(key)) : fallback;
   }
   std::string String(const std::string& key, const std::string& fallback) const {
-    const Entry* e = Find(key);
+    const Entry* e = FindValue(key);
     return e ? ToString(*ctx_, e->value, PathOf(key)) : fallback;
   }
   std::string Choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& choices) const {
-    const Entry* e = Find(key);
+    const Entry* e = FindValue(key);
     if (!e) return fallback;
     const std::string v = ToString(*ctx_, e->value, PathOf(key));
     if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
@@ -191,7 +202,7 @@ class Section {
     return v;
   }
   Vec3 Point(const std::string& key, const Vec3& fallback) const {
-    const Entry* e = Find(key);
+    const Entry* e = FindValue(key);
     return e ? ToVec3(*ctx_, e->value, PathOf(key)) : fallback;
   }
   Section Child(const std::string& key, std::vector<std::string> allowed) const {
@@ -211,6 +222,14 @@ class Section {
       if (e.name == key) return &e;
     }
     return nullptr;
+  }
+  // a key with nothing after it: the error points at the key, not at the next line's token
+  const Entry* FindValue(const std::string& key) const {
+    const Entry* e = Find(key);
+    if (e != nullptr && e->value.IsNull()) {
+      ctx_->Fail(e->key_mark, PathOf(key), "needs a value (got nothing)");
+    }
+    return e;
   }
   const Context* ctx_;
   std::string path_;

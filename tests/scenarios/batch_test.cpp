@@ -39,6 +39,8 @@ TEST(BatchTest, VariantsAreTheCartesianProductInOrder) {
   EXPECT_TRUE(ExpandVariants({}).front().label.empty());
   EXPECT_THROW(ExpandVariants({"novalue"}), UsageError);
   EXPECT_THROW(ExpandVariants({"a=1,,2"}), UsageError);
+  // one key varied twice would silently override itself
+  EXPECT_THROW(ExpandVariants({"a=1,2", "b=3", "a=4"}), UsageError);
 }
 
 TEST(BatchTest, ResultsAreIdenticalForOneAndTwoJobs) {

@@ -82,6 +82,15 @@ TEST(ParseNumbers, AcceptWholeTextOnly) {
   }
 }
 
+TEST(ParseNumbers, TrialsAreBoundedSoNoCountOverflowsMemory) {
+  EXPECT_EQ(ParseTrials("1"), 1u);
+  EXPECT_EQ(ParseTrials("1000000"), kMaxTrials);
+  EXPECT_THROW(ParseTrials("0"), UsageError);
+  EXPECT_THROW(ParseTrials("1000001"), UsageError);
+  EXPECT_THROW(ParseTrials("9223372036854775808"), UsageError);
+  EXPECT_THROW(ParseTrials("18446744073709551616"), UsageError);
+}
+
 TEST(ParseSize, ReadsWidthByHeightWithinBounds) {
   int w = 0, h = 0;
   ParseSize("640x480", w, h);

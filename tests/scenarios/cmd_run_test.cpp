@@ -82,7 +82,7 @@ TEST_F(CmdRunTest, BadSetAndBadUsageExitTwo) {
   EXPECT_EQ(err, "swarm3d run: --seed: expected a whole number >= 0 (got minus)\n");
   EXPECT_EQ(Swarm3d("run", err), 2);
   EXPECT_EQ(Swarm3d("run missing.yaml", err), 2);
-  EXPECT_EQ(err, "missing.yaml: cannot open the file\n");
+  EXPECT_EQ(err, "missing.yaml: no such file\n");
   EXPECT_EQ(Swarm3d("frobnicate", err), 2);
   EXPECT_EQ(Entries(), 1);  // only ok.yaml
 }

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -70,9 +75,9 @@ std::string ProbeErrorOf(const std::string& text, const std::vector<std::string>
   return "";
 }
 
-TEST(Loader, EmptyFileGetsEveryDefault) {
+TEST(Loader, AFileWithOnlyANameGetsEveryDefault) {
   Warnings warnings;
-  const Scenario s = LoadScenarioString("", "scenarios/empty.yaml", {}, &warnings);
+  const Scenario s = LoadScenarioString("name: empty\n", "scenarios/empty.yaml", {}, &warnings);
   EXPECT_EQ(s.name, "empty");
   EXPECT_EQ(s.world.seed, 1u);
   EXPECT_EQ(s.world.trial, 0u);
@@ -250,7 +255,7 @@ TEST(LoaderErrors, CrossChecks) {
 }
 
 TEST(Loader, VehiclesArePhysicalAndAvoidByDefault) {
-  const Scenario s = LoadScenarioString("", "scenarios/x.yaml", {});
+  const Scenario s = LoadScenarioString("name: x\n", "scenarios/x.yaml", {});
   EXPECT_TRUE(s.world.physical_collisions);
   EXPECT_TRUE(s.world.avoidance.enabled);
   EXPECT_DOUBLE_EQ(s.world.avoidance.separation_margin_m, 0.3);
@@ -303,6 +308,87 @@ TEST(LoaderErrors, YamlSyntaxErrorHasItsLine) {
   EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
 }
 
+// the whole file is read, or it is refused (issue 13)
+TEST(LoaderErrors, EmptyAndCommentOnlyFilesAreRefused) {
+  const std::string none =
+      "scenarios/x.yaml:1: holds no scenario (the file is empty or only comments); write at "
+      "least its name, e.g. name: my_run";
+  EXPECT_EQ(ErrorOf(""), none);
+  EXPECT_EQ(ErrorOf("# just a comment\n\n"), none);
+  EXPECT_EQ(ErrorOf("", {"vehicles.count=3"}), none);
+}
+
+TEST(LoaderErrors, ASecondDocumentIsRefusedAtItsLine) {
+  const std::string second = ": a second YAML document (after --- or ...); a scenario file holds one";
+  EXPECT_EQ(ErrorOf("name: a\n---\nname: b\n"), "scenarios/x.yaml:3" + second);
+  EXPECT_EQ(ErrorOf("name: a\n...\nvehicles: {count: 3}\n"), "scenarios/x.yaml:3" + second);
+  EXPECT_EQ(ErrorOf("---\nname: a\n...\n"), "");  // one document, marked
+}
+
+TEST(LoaderErrors, TagsAreRefusedInTheFileAndInSets) {
+  EXPECT_EQ(ErrorOf("vehicles:\n  count: !!str 10\n"),
+            "scenarios/x.yaml:2: vehicles.count: YAML tags are not read (got !!str); write the "
+            "value alone");
+  EXPECT_EQ(ErrorOf("comms: !mine {range: 3}\n"),
+            "scenarios/x.yaml:1: comms: YAML tags are not read (got !mine); write the value alone");
+  EXPECT_EQ(ErrorOf("name: x\n", {"seed=!!int 3"}),
+            "scenarios/x.yaml:<--set>: seed: YAML tags are not read (got !!int); write the value "
+            "alone");
+  EXPECT_EQ(ErrorOf("name: \"quoted\"\n"), "");  // a quoted scalar is no tag
+}
+
+TEST(LoaderErrors, AKeyWithNoValueIsReportedAtTheKey) {
+  EXPECT_EQ(ErrorOf("comms:\n  range:\n  loss: 0\n"),
+            "scenarios/x.yaml:2: comms.range: needs a value (got nothing)");
+  EXPECT_EQ(ErrorOf("name:\nseed: 3\n"), "scenarios/x.yaml:1: name: needs a value (got nothing)");
+}
+
+TEST(LoaderErrors, ValuesInErrorsAreEscapedAndCut) {
+  const std::string e = ErrorOf("comms:\n  range: \"" + std::string(5000, 'x') + "\\n\\x1b[31m\"\n");
+  EXPECT_LT(e.size(), 200u) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos);
+  EXPECT_EQ(e.find('\x1b'), std::string::npos);
+  EXPECT_NE(e.find("…"), std::string::npos) << e;
+  const std::string ctl = ErrorOf("comms:\n  range: \"a\\nb\\x1bc\"\n");
+  EXPECT_NE(ctl.find("(got \"a\\nb\\x1bc\")"), std::string::npos) << ctl;
+  // a huge unknown key is cut too, and costs no edit distance
+  const std::string key = ErrorOf(std::string(1000, 'k') + ": 1\n");
+  EXPECT_LT(key.size(), 200u);
+  EXPECT_NE(key.find("unknown key"), std::string::npos) << key;
+}
+
+TEST(LoaderErrors, DeepNestingIsRefused) {
+  std::string deep = "comms: ";
+  for (int i = 0; i < 40; ++i) deep += "[";
+  for (int i = 0; i < 40; ++i) deep += "]";
+  EXPECT_NE(ErrorOf(deep + "\n").find("nested too deeply"), std::string::npos);
+  EXPECT_NE(ErrorOf("comms: [[[[[[\n").find("YAML syntax error: "), std::string::npos);
+}
+
+TEST(LoaderErrors, OnlyRegularFilesOfSaneSizeAreRead) {
+  const std::string dir = ::testing::TempDir() + "swarm3d_loader_files_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string fifo = dir + "/fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto error = [](const std::string& path) {
+    try {
+      LoadScenarioFile(path, {});
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // these would block or read forever if opened
+  EXPECT_EQ(error(fifo), fifo + ": not a regular file (a scenario is a YAML file)");
+  EXPECT_EQ(error("/dev/zero"), "/dev/zero: not a regular file (a scenario is a YAML file)");
+  EXPECT_EQ(error(dir + "/missing.yaml"), dir + "/missing.yaml: no such file");
+  const std::string big = dir + "/big.yaml";
+  std::ofstream(big) << "name: big\n";
+  std::filesystem::resize_file(big, (16u << 20) + 1);  // sparse: no 16 MiB written
+  EXPECT_EQ(error(big), big + ": larger than 16 MiB; not a scenario file");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LoaderSet, OverridesApplyBeforeValidation) {
   const Scenario s = LoadScenarioString(
       "comms:\n  range: 10\nvehicles: {count: 4}\n", "x.yaml",
@@ -320,17 +406,17 @@ TEST(LoaderSet, OverridesApplyBeforeValidation) {
 TEST(LoaderSet, ErrorsNameTheSetKey) {
   EXPECT_EQ(ErrorOf("comms: {range: 10}", {"comms.range=-1"}),
             "scenarios/x.yaml:<--set>: comms.range: must be > 0 (got -1)");
-  EXPECT_EQ(ErrorOf("", {"comms.rnage=1"}),
+  EXPECT_EQ(ErrorOf("name: x\n", {"comms.rnage=1"}),
             "scenarios/x.yaml:<--set>: comms.rnage: unknown key (did you mean 'range'?)");
-  EXPECT_EQ(ErrorOf("", {"comms.range"}),
+  EXPECT_EQ(ErrorOf("name: x\n", {"comms.range"}),
             "scenarios/x.yaml:<--set>: --set comms.range: expected key.path=value");
   EXPECT_EQ(ErrorOf("seed: 3", {"seed.value=1"}),
             "scenarios/x.yaml:<--set>: seed.value: seed is not a section (got 3)");
-  EXPECT_EQ(ErrorOf("", {"region.size=[1, 2"}).rfind("scenarios/x.yaml:<--set>: region.size: "
+  EXPECT_EQ(ErrorOf("name: x\n", {"region.size=[1, 2"}).rfind("scenarios/x.yaml:<--set>: region.size: "
                                                      "cannot read value '[1, 2'",
                                                      0),
             0u);
-  EXPECT_EQ(ErrorOf("", {"vehicles.placement.box.min=[0, 0, 0]"}),
+  EXPECT_EQ(ErrorOf("name: x\n", {"vehicles.placement.box.min=[0, 0, 0]"}),
             "scenarios/x.yaml:<--set>: vehicles.placement.box.max: missing");
   // a key of the file still points at its own line when a --set changed a sibling
   EXPECT_EQ(ErrorOf("comms:\n  loss: 2\n", {"comms.range=5"}),
@@ -399,7 +485,7 @@ TEST(LoaderFile, MissingFileAndTheShippedScenario) {
     LoadScenarioFile("no/such/file.yaml", {});
     FAIL();
   } catch (const LoadError& e) {
-    EXPECT_EQ(std::string(e.what()), "no/such/file.yaml: cannot open the file");
+    EXPECT_EQ(std::string(e.what()), "no/such/file.yaml: no such file");
   }
   EXPECT_THROW(LoadScenarioFile("/tmp", {}), LoadError);
   const char* root = std::getenv("SWARM3D_SOURCE_DIR");
