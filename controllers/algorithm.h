@@ -29,6 +29,15 @@ struct RunContext {
   uint32_t targets_total = 0;  ///< known target count, for the known-count stop rules
 };
 
+/// The metrics.csv column that shows best how a run went, for the run's plot (--plot).
+struct Headline {
+  std::string column;        ///< one of MetricColumns(); "" = the first of them
+  std::string label;         ///< the y axis, with units
+  bool over_time = false;    ///< x is time_s (else round)
+  bool log_scale = false;    ///< y on a log scale (errors that shrink by decades)
+  std::string summary_key;   ///< the batch plot's per-trial figure ("" = none)
+};
+
 class Algorithm {
  public:
   virtual ~Algorithm() = default;
@@ -46,6 +55,8 @@ class Algorithm {
   virtual bool Success() const = 0;
   /// The algorithm's summary.json entries.
   virtual Summary Summarize() const = 0;
+  /// What the run's plot shows (default: the first metric column over rounds).
+  virtual Headline HeadlineMetric() const { return {}; }
   /// What to draw now (may be empty).
   virtual Overlay Draw(const engine::Snapshot&) const { return {}; }
   /// Optional per-tick hook for continuous algorithms (formation error series); default nothing.

@@ -149,6 +149,10 @@ class CoverageAlgorithm : public Algorithm {
   bool Finished() const override;
   bool Success() const override { return full_; }
   Summary Summarize() const override;
+  Headline HeadlineMetric() const override {
+    return {"occupancy_pct", "occupied vertices of the target set (%)", false, false,
+            "rounds_to_full"};
+  }
   Overlay Draw(const engine::Snapshot& snapshot) const override;
 
   /// The measures of a snapshot on the reference grid (the lowest-id spreading agent's).

@@ -219,6 +219,11 @@ class FormationAlgorithm : public Algorithm {
   bool Finished() const override { return held_; }
   bool Success() const override { return held_; }
 
+  Headline HeadlineMetric() const override {
+    return {"max_error_m", "largest formation error max |e_ij| (m)", true, true,
+            "time_to_converge_s"};
+  }
+
   Summary Summarize() const override {
     const double vehicle_seconds = sim_time_s_ * std::max<uint32_t>(live_count_, 1);
     const auto per_s = [&](uint64_t count) {

@@ -166,6 +166,9 @@ class SearchAlgorithm : public Algorithm {
   bool Finished() const override { return finished_; }
   bool Success() const override;
   Summary Summarize() const override;
+  Headline HeadlineMetric() const override {
+    return {"targets_found", "targets found", true, false, "seconds_to_find_all"};
+  }
   Overlay Draw(const engine::Snapshot& snapshot) const override;
   void EndTick(const engine::Snapshot& snapshot, std::span<Agent* const> agents) override;
 

@@ -75,6 +75,10 @@ class RendezvousAlgorithm : public Algorithm {
   bool Finished() const override { return met_; }
   bool Success() const override { return met_; }
   Summary Summarize() const override;
+  Headline HeadlineMetric() const override {
+    return {"max_to_centroid_m", "largest distance to the centroid (m)", true, false,
+            "time_to_meet_s"};
+  }
   Overlay Draw(const engine::Snapshot& snapshot) const override;
 
   /// The measures of one snapshot with its agents (agents[i] drives vehicle i).

@@ -23,6 +23,7 @@ struct RenderSpec {
   bool show_trails = true;
   int trail_length = 60;  ///< points kept per trail
   bool video = false;     ///< also write run.mp4 when ffmpeg is present
+  bool plot = false;      ///< also write metrics.png (gnuplot, by scenarios/plot; not GL)
   /// which mesh draws the vehicles (UAV for air, AUV for water); the runner copies
   /// world.profile.medium here
   engine::Medium medium = engine::Medium::kAir;

@@ -10,6 +10,7 @@ add_library(swarm3d_scenarios STATIC
   expect.cpp
   work_pool.cpp
   check.cpp
+  plot.cpp
   cmd_check.cpp
   runner.cpp
   cmd_run.cpp

@@ -150,6 +150,7 @@ BatchResult RunBatch(const BatchSpec& spec) {
   result.trials.resize(total);
 
   // each job writes only its own slot, so the result is the same for any number of workers
+  std::vector<controllers::Headline> headlines(total);
   RunJobs(
       total, spec.jobs,
       [&](size_t job) {
@@ -163,12 +164,19 @@ BatchResult RunBatch(const BatchSpec& spec) {
         try {
           RunResult run = spec.run ? spec.run(scenario) : RunScenario(scenario, NoFrames());
           record.summary = std::move(run.summary);
+          headlines[job] = std::move(run.headline);
           record.ok = true;
         } catch (const std::exception& e) {
           record.error = e.what();
         }
       },
       spec.progress);
+  for (size_t job = 0; job < total; ++job) {
+    if (result.trials[job].ok) {
+      result.headline = headlines[job];
+      break;
+    }
+  }
   return result;
 }
 

@@ -50,6 +50,7 @@ struct BatchResult {
   std::string name;  ///< the scenario's name
   std::vector<Variant> variants;
   std::vector<TrialRecord> trials;  ///< variant-major, trial-minor, whatever the job count
+  controllers::Headline headline;   ///< what the algorithm's runs plot (from the first trial run)
 };
 
 /// Loads every variant first (a LoadError stops the batch before any trial runs; warnings are

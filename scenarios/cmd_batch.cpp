@@ -9,6 +9,7 @@
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
 #include "scenarios/output_dir.h"
+#include "scenarios/plot.h"
 
 namespace swarm3d::scenarios {
 namespace {
@@ -16,9 +17,11 @@ namespace {
 constexpr const char* kBatchUsage =
     "usage: swarm3d batch FILE --trials N [--jobs J] [--set key.path=value]...\n"
     "                     [--vary key.path=v1,v2,...]... [--out DIR] [--format table|json] [--quiet]\n"
+    "                     [--plot]\n"
     "Runs N seeded trials (trial t uses the scenario's seed with trial index t) of every variant,\n"
     "J at a time (default: the number of cores); results are identical whatever J.\n"
-    "Writes DIR/trials.csv and DIR/summary.json (default DIR out/<name>/batch/).\n";
+    "Writes DIR/trials.csv and DIR/summary.json (default DIR out/<name>/batch/); --plot also\n"
+    "DIR/trials.png, the distribution of the headline figure across trials (gnuplot).\n";
 
 }  // namespace
 
@@ -28,6 +31,7 @@ int CmdBatch(int argc, char** argv) {
   std::string out_dir;
   Format format = Format::kTable;
   bool quiet = false;
+  bool plot = false;
   bool have_trials = false;
   spec.jobs = DefaultJobs();
   try {
@@ -54,6 +58,8 @@ int CmdBatch(int argc, char** argv) {
         format = ParseFormat(value);
       } else if (args.Flag("--quiet")) {
         quiet = true;
+      } else if (args.Flag("--plot")) {
+        plot = true;
       } else if (spec.path.empty()) {
         spec.path = args.Positional();
       } else {
@@ -91,6 +97,10 @@ int CmdBatch(int argc, char** argv) {
     WriteFileAtomic(staged.staging() / "trials.csv", TrialsCsv(result));
     const std::string json = BatchSummaryJson(result, summaries);
     WriteFileAtomic(staged.staging() / "summary.json", json);
+    if (plot) {
+      const std::string why = PlotTrials(result, staged.staging() / "trials.png");
+      if (!why.empty()) std::cerr << "swarm3d batch: " << why << '\n';
+    }
     staged.Commit();
     std::cout << (format == Format::kJson ? json : BatchTable(summaries));
     size_t failures = 0;

@@ -19,6 +19,7 @@
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
 #include "scenarios/output_dir.h"
+#include "scenarios/plot.h"
 #include "scenarios/runner.h"
 
 namespace swarm3d::scenarios {
@@ -37,6 +38,8 @@ constexpr char kRunHelp[] =
     "  --frames-every N   a frame every N rounds (implies --frames)\n"
     "  --size WxH         frame size in pixels (default 1280x720)\n"
     "  --video            also encode DIR/run.mp4 with ffmpeg when installed (implies --frames)\n"
+    "  --plot             also plot the headline metric over the run into DIR/metrics.png\n"
+    "                     (gnuplot; the same as render.plot: true)\n"
     "exit status: 0 done, 1 runtime error, 2 bad usage or scenario (then nothing is written),\n"
     "130 interrupted by SIGINT or SIGTERM (DIR then holds the run so far, stop_reason\n"
     "interrupted). DIR is written as a unit: a staging folder beside it is swapped in when\n"
@@ -252,6 +255,8 @@ int CmdRun(int argc, char** argv) {
       } else if (args.Flag("--video")) {
         sets.push_back("render.enabled=true");
         sets.push_back("render.video=true");
+      } else if (args.Flag("--plot")) {
+        sets.push_back("render.plot=true");
       } else {
         const std::string positional = args.Positional();
         if (!file.empty()) throw UsageError("unexpected argument " + positional);
@@ -319,6 +324,11 @@ int CmdRun(int argc, char** argv) {
       WriteFileAtomic(stage / "metrics.csv", MetricsCsv(result.columns, result.rows));
     }
     WriteFileAtomic(stage / "summary.json", SummaryJson(result.summary));
+    // a plot that cannot be drawn is said, and the run's numbers are kept
+    if (scenario.render.plot) {
+      const std::string why = PlotRun(result, scenario.name, stage / "metrics.png");
+      if (!why.empty()) std::cerr << "swarm3d run: " << why << '\n';
+    }
     staged->Commit();
   } catch (const std::exception& e) {
     std::cerr << "swarm3d run: " << e.what() << '\n';

@@ -61,6 +61,7 @@
 //   render.orbit_speed                    number, deg per sim second   2
 //   render.sensing, .links, .grid, .trails, .video   bool     true, true, true, true, false
 //   render.trail_length                   integer in [1, 100000]       60
+//   render.plot                           bool (metrics.png, gnuplot)  false
 //   expect.*                              what `swarm3d check` requires of the runs (expect_schema.cpp)
 #include "scenarios/loader.h"
 
@@ -485,7 +486,7 @@ void LoadAlgorithm(const Section& root, std::span<const controllers::AlgorithmIn
 void LoadRender(const Section& root, RenderSpec& render) {
   const Section s = root.Child(
       "render", {"enabled", "size", "every_rounds", "every_seconds", "camera", "orbit_speed",
-                 "sensing", "links", "grid", "trails", "trail_length", "video"});
+                 "sensing", "links", "grid", "trails", "trail_length", "video", "plot"});
   render.enabled = s.Bool("enabled", render.enabled);
   if (s.Has("size")) {
     const std::vector<double> size = ToNumberList(s.ctx(), s.Value("size"), s.PathOf("size"), 2);
@@ -519,6 +520,7 @@ void LoadRender(const Section& root, RenderSpec& render) {
   render.show_trails = s.Bool("trails", render.show_trails);
   render.trail_length = static_cast<int>(s.Count("trail_length", 60, 1, 100000));
   render.video = s.Bool("video", render.video);
+  render.plot = s.Bool("plot", render.plot);
 }
 
 bool IsSafeName(const std::string& name) {

@@ -43,7 +43,8 @@ bool OwnerIsGone(const std::string& name, const std::string& prefix) {
 bool StagedOutputDir::IsSwarm3dOutputEntry(const std::string& name) {
   static const char* const kNames[] = {"summary.json", "metrics.csv", "frames",  "run.mp4",
                                        "trials.csv",   "candidates.csv", "REPORT.md",
-                                       "best.yaml",    "plots"};
+                                       "best.yaml",    "plots",       "metrics.png",
+                                       "trials.png"};
   for (const char* n : kNames) {
     if (name == n) return true;
   }

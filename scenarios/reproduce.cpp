@@ -17,6 +17,7 @@
 #include "scenarios/commands.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
+#include "scenarios/plot.h"
 #include "scenarios/runner.h"
 
 namespace swarm3d::scenarios {
@@ -335,19 +336,6 @@ std::vector<Experiment> Experiments() {
     e.push_back(x);
   }
   return e;
-}
-
-bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
-// runs a gnuplot script; returns "" or what went wrong
-std::string RunGnuplot(const std::filesystem::path& script) {
-  const std::filesystem::path log = script.string() + ".log";
-  const std::string command = "gnuplot '" + script.string() + "' >'" + log.string() + "' 2>&1";
-  if (std::system(command.c_str()) == 0) {
-    std::filesystem::remove(log);
-    return "";
-  }
-  return "gnuplot failed, see " + log.string();
 }
 
 std::string PlotHeader(const std::filesystem::path& png, const std::string& title) {

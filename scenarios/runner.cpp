@@ -262,6 +262,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       {"stop_reason", result.stop_reason},
   };
   for (auto& entry : algorithm->Summarize()) result.summary.push_back(std::move(entry));
+  result.headline = algorithm->HeadlineMetric();
   return result;
 }
 

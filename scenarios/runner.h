@@ -47,6 +47,7 @@ struct RunResult {
   uint64_t state_hash = 0;  ///< World::StateHash() at the end
   int frames_written = 0;
   std::string video_message;  ///< what became of the video, when one was asked for
+  controllers::Headline headline;  ///< what the run's plot shows
 };
 
 /// The metrics.csv columns every run has, before the algorithm's own.

@@ -59,6 +59,7 @@ swarm3d_add_test(expect_test SOURCES scenarios/expect_test.cpp LIBS swarm3d::sce
 swarm3d_add_test(check_test SOURCES scenarios/check_test.cpp LIBS swarm3d::scenarios)
 target_compile_definitions(check_test PRIVATE SWARM3D_BINARY="$<TARGET_FILE:swarm3d>")
 add_dependencies(check_test swarm3d)
+swarm3d_add_test(plot_test SOURCES scenarios/plot_test.cpp LIBS swarm3d::scenarios)
 # the CMake helper users call, on fixtures: one passes, one must fail
 swarm3d_add_scenario_tests(FILES data/check/rendezvous_meets.yaml PREFIX "check_helper.")
 swarm3d_add_scenario_tests(FILES data/check/rendezvous_too_strict.yaml PREFIX "check_helper.")

@@ -73,6 +73,22 @@ TEST_F(CmdRunTest, BadScenarioExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(Entries(), 1);  // only bad.yaml
 }
 
+TEST_F(CmdRunTest, PlotFlagWritesMetricsPngBesideTheNumbers) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  Write("meet.yaml", "name: meet\nvehicles: {count: 4}\nregion: {size: [40, 40, 40]}\n");
+  std::string err;
+  EXPECT_EQ(Swarm3d("run meet.yaml --quiet --plot --out run", err), 0) << err;
+  EXPECT_TRUE(fs::exists(dir_ / "run/metrics.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "run/summary.json"));
+  EXPECT_EQ(err, "");
+  // a rerun without --plot replaces the whole folder: no stale plot
+  EXPECT_EQ(Swarm3d("run meet.yaml --quiet --out run", err), 0) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "run/metrics.png"));
+  EXPECT_EQ(Swarm3d("batch meet.yaml --trials 3 --jobs 2 --quiet --plot --out batch", err), 0)
+      << err;
+  EXPECT_TRUE(fs::exists(dir_ / "batch/trials.png"));
+}
+
 TEST_F(CmdRunTest, BadSetAndBadUsageExitTwo) {
   Write("ok.yaml", "name: ok\n");
   std::string err;
