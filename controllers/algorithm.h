@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -55,6 +56,10 @@ class Algorithm {
   virtual bool Success() const = 0;
   /// The algorithm's summary.json entries.
   virtual Summary Summarize() const = 0;
+  /// A figure that grows while the run gets anywhere (more vertices held, more of the region
+  /// searched, a smaller error), read at the end of every round; the runner stops a run whose
+  /// progress has not grown for stop.no_progress_s. NaN (the default): never judged hopeless.
+  virtual double Progress() const { return std::numeric_limits<double>::quiet_NaN(); }
   /// What the run's plot shows (default: the first metric column over rounds).
   virtual Headline HeadlineMetric() const { return {}; }
   /// What to draw now (may be empty).

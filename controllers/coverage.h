@@ -149,6 +149,8 @@ class CoverageAlgorithm : public Algorithm {
   bool Finished() const override;
   bool Success() const override { return full_; }
   Summary Summarize() const override;
+  /// Vertices of the target set held.
+  double Progress() const override { return static_cast<double>(last_.occupied); }
   Headline HeadlineMetric() const override {
     return {"occupancy_pct", "occupied vertices of the target set (%)", false, false,
             "rounds_to_full"};

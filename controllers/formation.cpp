@@ -219,6 +219,9 @@ class FormationAlgorithm : public Algorithm {
   bool Finished() const override { return held_; }
   bool Success() const override { return held_; }
 
+  /// The largest error shrinking.
+  double Progress() const override { return -max_error_m_; }
+
   Headline HeadlineMetric() const override {
     return {"max_error_m", "largest formation error max |e_ij| (m)", true, true,
             "time_to_converge_s"};

@@ -166,6 +166,12 @@ class SearchAlgorithm : public Algorithm {
   bool Finished() const override { return finished_; }
   bool Success() const override;
   Summary Summarize() const override;
+  /// Targets found, then vertices visited; none for moving targets, which may return to
+  /// vertices already searched however long the search has seen nothing new.
+  double Progress() const override {
+    if (run_.world.targets.moving_count > 0) return std::numeric_limits<double>::quiet_NaN();
+    return 1e9 * targets_found_ + static_cast<double>(visits_.size());
+  }
   Headline HeadlineMetric() const override {
     return {"targets_found", "targets found", true, false, "seconds_to_find_all"};
   }

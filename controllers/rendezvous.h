@@ -75,6 +75,8 @@ class RendezvousAlgorithm : public Algorithm {
   bool Finished() const override { return met_; }
   bool Success() const override { return met_; }
   Summary Summarize() const override;
+  /// The estimates drawing together.
+  double Progress() const override { return -last_.estimate_spread_m; }
   Headline HeadlineMetric() const override {
     return {"max_to_centroid_m", "largest distance to the centroid (m)", true, false,
             "time_to_meet_s"};

@@ -50,6 +50,8 @@
 //   algorithm.<param>                     per the algorithm's schema (`swarm3d algorithms`)
 //   stop.max_rounds                       integer >= 1                 1000
 //   stop.max_seconds                      number > 0 simulated s       600
+//   stop.no_progress_s                    number >= 0 simulated s      1800 (0: never; stops a
+//                                         run whose Algorithm::Progress has not grown so long)
 //   output.dir                            folder                       out/<name>/
 //   output.metrics                        bool (write metrics.csv)     true
 //   render.enabled                        bool                         false
@@ -561,9 +563,11 @@ Scenario LoadTree(const Context& ctx, const YAML::Node& doc,
 
   LoadAlgorithm(root, algorithms, scenario);
 
-  const Section stop = root.Child("stop", {"max_rounds", "max_seconds"});
+  const Section stop = root.Child("stop", {"max_rounds", "max_seconds", "no_progress_s"});
   scenario.stop.max_rounds = stop.Count("max_rounds", scenario.stop.max_rounds, 1);
   scenario.stop.max_seconds = stop.Number("max_seconds", scenario.stop.max_seconds, Positive());
+  scenario.stop.no_progress_s =
+      stop.Number("no_progress_s", scenario.stop.no_progress_s, NonNegative());
   if (scenario.stop.max_seconds < world.dt_s) {
     stop.Fail("max_seconds", "must be at least one tick (dt = " + Short(world.dt_s) + " s)");
   }

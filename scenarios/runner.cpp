@@ -174,6 +174,10 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const uint64_t max_ticks = TicksIn(scenario.stop.max_seconds, config.dt_s);
   std::vector<double> algorithm_row;
   Clock::time_point last_progress = wall_start;
+  // the best progress seen and when: a run that has not improved on it for no_progress_s is
+  // hopeless (a livelock, a network cut in two, a loss rate the rule cannot work through)
+  double best_progress = std::numeric_limits<double>::quiet_NaN();
+  double best_progress_at_s = 0.0;
   while (true) {
     world.Tick(agents);
     const engine::Snapshot& snapshot = world.snapshot();
@@ -182,6 +186,13 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     if (world.round_ended()) {
       algorithm_row.clear();
       algorithm->EndRound(snapshot, agents, algorithm_row);
+      const double progress = algorithm->Progress();
+      if (!std::isnan(progress) &&
+          (std::isnan(best_progress) ||
+           progress > best_progress + 1e-9 * std::max(1.0, std::abs(best_progress)))) {
+        best_progress = progress;
+        best_progress_at_s = snapshot.time_s;
+      }
       if (algorithm_row.size() != algorithm_columns.size()) {
         throw std::logic_error("algorithm " + info->name + " filled " +
                                std::to_string(algorithm_row.size()) + " metric values for " +
@@ -212,6 +223,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       result.stop_reason = "max_rounds";
     } else if (world.tick() >= max_ticks) {
       result.stop_reason = "max_seconds";
+    } else if (scenario.stop.no_progress_s > 0.0 && !std::isnan(best_progress) &&
+               world.time_s() - best_progress_at_s >= scenario.stop.no_progress_s) {
+      result.stop_reason = "no_progress";
     } else if (options.interrupt != nullptr && options.interrupt->load(std::memory_order_relaxed)) {
       result.stop_reason = "interrupted";
     }

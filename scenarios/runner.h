@@ -43,7 +43,8 @@ struct RunResult {
   uint64_t rounds = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
-  std::string stop_reason;  ///< finished | all_done | no_live_vehicles | max_rounds | max_seconds | interrupted
+  /// finished | all_done | no_live_vehicles | max_rounds | max_seconds | no_progress | interrupted
+  std::string stop_reason;
   uint64_t state_hash = 0;  ///< World::StateHash() at the end
   int frames_written = 0;
   std::string video_message;  ///< what became of the video, when one was asked for

@@ -22,6 +22,9 @@ struct AlgorithmSpec {
 struct StopSpec {
   uint64_t max_rounds = 1000;
   double max_seconds = 600.0;  ///< simulated seconds
+  /// Stop a run whose progress (Algorithm::Progress) has not grown for this many simulated
+  /// seconds, with stop_reason no_progress; 0 = never.
+  double no_progress_s = 1800.0;
 };
 
 /// One expectation of an `expect:` block on a summary key (scenarios/expect.h checks it).

@@ -53,6 +53,27 @@ TEST(Runner, DisconnectedVehiclesNeverMeet) {
   EXPECT_DOUBLE_EQ(r.sim_time_s, 20.0);
 }
 
+TEST(Runner, AHopelessRunStopsForNoProgress) {
+  // the same two vehicles never draw together: once their spread has not shrunk for 30 s the
+  // run ends, long before its time limit; with the rule off it runs to the limit
+  const std::vector<std::string> apart = {
+      "vehicles.count=2", "vehicles.placement={positions: [[10, 50, 50], [90, 50, 50]]}",
+      "comms.range=10", "stop.max_seconds=500"};
+  std::vector<std::string> sets = apart;
+  sets.push_back("stop.no_progress_s=30");
+  const RunResult r = RunScenario(Rendezvous(sets));
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.stop_reason, "no_progress");
+  EXPECT_GE(r.sim_time_s, 30.0);
+  EXPECT_LT(r.sim_time_s, 40.0);
+  sets = apart;
+  sets.push_back("stop.no_progress_s=0");
+  sets.push_back("stop.max_seconds=60");
+  EXPECT_EQ(RunScenario(Rendezvous(sets)).stop_reason, "max_seconds");
+  // a run that gets somewhere is not stopped however tight the rule
+  EXPECT_EQ(RunScenario(Rendezvous({"stop.no_progress_s=5"})).stop_reason, "finished");
+}
+
 TEST(Runner, RowsHaveTheCommonThenTheAlgorithmColumns) {
   const RunResult r = RunScenario(Rendezvous({"stop.max_rounds=4"}));
   ASSERT_GE(r.columns.size(), CommonColumns().size());
