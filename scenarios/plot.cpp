@@ -25,7 +25,7 @@ const controllers::SummaryValue* Find(const controllers::Summary& s, const std::
 std::string Header(const fs::path& png, const std::string& title, const std::string& xlabel,
                    const std::string& ylabel) {
   return "set terminal pngcairo size 960,540 noenhanced font 'DejaVu Sans,11'\n"
-         "set output " + GnuplotQuote(png.string()) + "\nset title " + GnuplotQuote(title) +
+         "set output " + GnuplotQuote(png.filename().string()) + "\nset title " + GnuplotQuote(title) +
          "\nset xlabel " + GnuplotQuote(xlabel) + "\nset ylabel " + GnuplotQuote(ylabel) +
          "\nset grid\n";
 }
@@ -43,7 +43,7 @@ std::string Draw(const fs::path& png, const std::string& data, const std::string
     std::string text = script;
     const std::string marker = "DATA";
     for (size_t at = text.find(marker); at != std::string::npos; at = text.find(marker, at)) {
-      const std::string quoted = GnuplotQuote(dat.string());
+      const std::string quoted = GnuplotQuote(dat.filename().string());
       text.replace(at, marker.size(), quoted);
       at += quoted.size();
     }
@@ -80,8 +80,10 @@ std::string RunGnuplot(const fs::path& script) {
     for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return out + "'";
   };
-  const std::string command = "gnuplot " + shell_word(script.string()) + " >" +
-                              shell_word(log.string()) + " 2>&1 </dev/null";
+  // in the script's folder, so the files it names are beside it and it can be rerun there
+  const std::string command = "cd " + shell_word(script.parent_path().empty() ? "." : script.parent_path().string()) +
+                              " && gnuplot " + shell_word(script.filename().string()) + " >" +
+                              shell_word(log.filename().string()) + " 2>&1 </dev/null";
   if (std::system(command.c_str()) == 0) {
     std::error_code ec;
     fs::remove(log, ec);

@@ -12,7 +12,8 @@ namespace swarm3d::scenarios {
 
 /// True when gnuplot is on PATH.
 bool HaveGnuplot();
-/// Runs a gnuplot script; "" on success, else what went wrong (its log is kept beside it).
+/// Runs a gnuplot script in its own folder (the files it names are relative to it); "" on
+/// success, else what went wrong (its log is kept beside it).
 std::string RunGnuplot(const std::filesystem::path& script);
 /// Text as a gnuplot single-quoted string ('it''s').
 std::string GnuplotQuote(const std::string& text);

@@ -17,6 +17,7 @@
 #include "scenarios/commands.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
+#include "scenarios/output_dir.h"
 #include "scenarios/plot.h"
 #include "scenarios/runner.h"
 
@@ -340,7 +341,8 @@ std::vector<Experiment> Experiments() {
 
 std::string PlotHeader(const std::filesystem::path& png, const std::string& title) {
   return "set terminal pngcairo size 900,560 enhanced font 'DejaVu Sans,11'\n"
-         "set output '" + png.string() + "'\nset title '" + title + "'\nset grid\nset key top right\n";
+         "set output " + GnuplotQuote(png.filename().string()) + "\nset title " + GnuplotQuote(title) +
+         "\nset grid\nset key top right\n";
 }
 
 // search time against vehicles or targets, rounds on the left axis and seconds on the right
@@ -364,9 +366,10 @@ std::string PlotExperiment(const Experiment& x, const std::vector<RowResult>& ro
               Fmt(r->seconds.mean, 8) + " " + Fmt(r->seconds.sd, 8) + "\n";
     }
     WriteFileAtomic(data, text);
-    plot += std::string(i ? ", " : "") + "'" + data.string() + "' using 1:2:3 with yerrorlines lw 2 title '" +
-            order[i] + " (rounds)', '" + data.string() + "' using 1:4 axes x1y2 with linespoints dt 2 title '" +
-            order[i] + " (seconds)'";
+    const std::string name = GnuplotQuote(data.filename().string());
+    plot += std::string(i ? ", " : "") + name + " using 1:2:3 with yerrorlines lw 2 title " +
+            GnuplotQuote(order[i] + " (rounds)") + ", " + name +
+            " using 1:4 axes x1y2 with linespoints dt 2 title " + GnuplotQuote(order[i] + " (seconds)");
   }
   script += plot + "\n";
   const std::filesystem::path gp = plots / (x.id + ".gp");
@@ -393,7 +396,8 @@ std::string PlotFormationErrors(const Experiment& x, const std::string& dir,
     for (const auto& row : run.rows) text += Fmt(row[time_col], 8) + " " + Fmt(std::max(row[err_col], 1e-3), 8) + "\n";
     const std::filesystem::path data = plots / ("formation_" + std::to_string(i) + ".dat");
     WriteFileAtomic(data, text);
-    plot += std::string(i ? ", " : "") + "'" + data.string() + "' using 1:2 with lines lw 2 title '" + x.rows[i].label + "'";
+    plot += std::string(i ? ", " : "") + GnuplotQuote(data.filename().string()) +
+            " using 1:2 with lines lw 2 title " + GnuplotQuote(x.rows[i].label);
   }
   script += plot + "\n";
   const std::filesystem::path gp = plots / "formation_errors.gp";
@@ -434,7 +438,9 @@ std::vector<std::pair<std::string, std::string>> ReproduceExperiments() {
 }
 
 std::string RunReproduce(const ReproduceSpec& spec) {
-  const std::filesystem::path out(spec.out_dir);
+  // the report's folder is written as a unit, like a run's: staged beside it, swapped in whole
+  StagedOutputDir staged(spec.out_dir);
+  const std::filesystem::path& out = staged.staging();
   const std::filesystem::path plots = out / "plots";
   EnsureWritableDir(plots);
   const bool gnuplot = HaveGnuplot();
@@ -534,6 +540,7 @@ std::string RunReproduce(const ReproduceSpec& spec) {
   json.EndObject();
   WriteFileAtomic(out / "REPORT.md", md);
   WriteFileAtomic(out / "results.json", json.str());
+  staged.Commit();
   return md;
 }
 

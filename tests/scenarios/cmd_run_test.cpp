@@ -89,6 +89,24 @@ TEST_F(CmdRunTest, PlotFlagWritesMetricsPngBesideTheNumbers) {
   EXPECT_TRUE(fs::exists(dir_ / "batch/trials.png"));
 }
 
+TEST_F(CmdRunTest, ReproduceWritesItsFolderAsAUnit) {
+  const std::string scenarios = std::string(std::getenv("SWARM3D_SOURCE_DIR")) + "/scenarios";
+  const std::string command = "reproduce --trials 1 --only formation --jobs 2 --quiet --out rep "
+                              "--scenarios '" + scenarios + "'";
+  std::string err;
+  ASSERT_EQ(Swarm3d(command, err), 0) << err;
+  EXPECT_TRUE(fs::exists(dir_ / "rep/REPORT.md"));
+  EXPECT_TRUE(fs::exists(dir_ / "rep/results.json"));
+  // a second report replaces the first whole, and leaves no staging folder beside it
+  ASSERT_EQ(Swarm3d(command, err), 0) << err;
+  EXPECT_EQ(Entries(), 1);
+  // a folder holding someone else's file is refused, the file kept
+  Write("rep/mine.txt", "keep");
+  EXPECT_NE(Swarm3d(command, err), 0);
+  EXPECT_NE(err.find("mine.txt"), std::string::npos) << err;
+  EXPECT_EQ(ReadAll(dir_ / "rep/mine.txt"), "keep");
+}
+
 TEST_F(CmdRunTest, BadSetAndBadUsageExitTwo) {
   Write("ok.yaml", "name: ok\n");
   std::string err;
