@@ -211,6 +211,19 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   bool senders_spreading = true;  // every sender heard is spreading
   bool only_spreading = true;     // ... and so is every sender they heard
   hearers_.clear();
+  // the claims of the last four rounds, each once: a claim is its maker's and round's, relayed
+  // verbatim, so the first copy heard stands for all (one slot per round mod 4 and claimant)
+  std::erase_if(known_claims_, [&](const SpreadClaim& c) { return c.round + 3 < now; });
+  const size_t n = context_.vehicle_count;
+  claim_seen_.assign(4 * n, 0);
+  const auto fresh = [&](const SpreadClaim& c) {
+    if (c.round + 3 < now || c.from >= n) return false;
+    uint8_t& seen = claim_seen_[(c.round % 4) * n + c.from];
+    const bool first = seen == 0;
+    seen = 1;
+    return first;
+  };
+  for (const SpreadClaim& c : known_claims_) fresh(c);
   for (const Message& m : o.inbox) {
     const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
     if (p == nullptr) continue;
@@ -222,21 +235,18 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
     }
     only_spreading = only_spreading && p->heard_only_spreading;
     if (p->has_claim) heard.push_back(p->claim);
-    known_claims_.insert(known_claims_.end(), p->relayed.begin(), p->relayed.end());
+    for (const SpreadClaim& c : p->relayed) {
+      if (fresh(c)) known_claims_.push_back(c);
+    }
   }
-  known_claims_.insert(known_claims_.end(), heard.begin(), heard.end());
+  for (const SpreadClaim& c : heard) {
+    if (fresh(c)) known_claims_.push_back(c);
+  }
   only_spreading = only_spreading && senders_spreading;
-  // keep the claims of the last few rounds, each once
-  std::erase_if(known_claims_, [&](const SpreadClaim& c) { return c.round + 3 < now; });
   std::sort(known_claims_.begin(), known_claims_.end(),
             [](const SpreadClaim& a, const SpreadClaim& b) {
               return std::tie(a.round, a.from) < std::tie(b.round, b.from);
             });
-  known_claims_.erase(std::unique(known_claims_.begin(), known_claims_.end(),
-                                  [](const SpreadClaim& a, const SpreadClaim& b) {
-                                    return a.round == b.round && a.from == b.from;
-                                  }),
-                      known_claims_.end());
 
   const Vec3 here_m = lattice.Position(vertex_);
   const uint64_t here = VertexKey(vertex_);

@@ -119,6 +119,7 @@ class SpreadAgent : public Agent {
   bool has_claim_ = false;
   SpreadClaim claim_;
   std::vector<SpreadClaim> known_claims_;  ///< claims heard (direct and relayed), recent rounds
+  std::vector<uint8_t> claim_seen_;        ///< scratch: (round mod 4, claimant) already known
   /// where this round's senders were when they heard last round's claims (relay points)
   std::vector<Vec3> hearers_;
 };

@@ -70,6 +70,7 @@ struct World::Impl {
   void ReadBack();
   void DetectTargets(double time_s, uint64_t round);
   void DetectContacts();
+  void DetectWallContacts();
   void MoveTargets();
   void Record();
 
@@ -405,6 +406,19 @@ void World::Impl::DetectContacts() {
   // a pair of bodies (failed ones included) comes into contact when closer than r_i + r_j and
   // stays in contact until it separates beyond r_i + r_j + slop (so contact jitter is one onset)
   const double touch_m = 2.0 * config.profile.radius_m;
+  // the smallest gap between two vehicle surfaces so far, over the pairs the proximity sensor
+  // found this tick (every pair of bodies closer than its range before the step)
+  const double gap_m = proximity.SmallestGap(positions, config.profile.radius_m);
+  snapshot.min_separation_m = std::min(snapshot.min_separation_m, gap_m);
+
+  // no contact to follow, and a gap even between the closest of those pairs: no two bodies
+  // touch, since a pair that touches now was within touch + 2·v_max·dt before the step
+  const bool covered = proximity.range_m() >= touch_m + 4.0 * config.profile.v_max_m_s * config.dt_s +
+                                                  contact_slop_m;
+  if (covered && contacts_before.empty() && gap_m > 0.0) {
+    DetectWallContacts();
+    return;
+  }
   near_pairs.Update(positions, {}, touch_m + contact_slop_m, touch_m);
   contacts_now.clear();
   auto before = contacts_before.begin();
@@ -421,12 +435,10 @@ void World::Impl::DetectContacts() {
     }
   }
   std::swap(contacts_now, contacts_before);
+  DetectWallContacts();
+}
 
-  // the smallest gap between two vehicle surfaces so far, over the pairs the proximity sensor
-  // found this tick (every pair closer than its range)
-  snapshot.min_separation_m =
-      std::min(snapshot.min_separation_m, proximity.SmallestGap(positions, config.profile.radius_m));
-
+void World::Impl::DetectWallContacts() {
   // wall contacts: a vehicle touches a face when its centre is within a radius of it, and stays
   // in contact until it is a slop away, so a vehicle pressed against a wall counts once
   const Box& box = config.region;

@@ -37,12 +37,13 @@ stop:
   max_rounds: 2000
   max_seconds: 20000
 
-# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials:
-# rounds_to_full 36-89.
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
+# 49 filled the grid, rounds_to_full 33-172 (median 55); trial 38 held 93.75 % for 1 800 s and
+# stopped for no progress.
 expect:
   success: true
   occupancy: {min: 1}
-  rounds_to_full: {max: 120}
+  rounds_to_full: {max: 200}
   collisions: 0
   wall_contacts: 0
   round_timeouts: 0

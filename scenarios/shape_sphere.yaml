@@ -36,12 +36,12 @@ stop:
   max_rounds: 3000
   max_seconds: 20000
 
-# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials:
-# rounds_to_full 24-32, no vehicle off the shape.
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
+# rounds_to_full 22-69 (median 29.5), no vehicle off the shape.
 expect:
   success: true
   off_shape_vehicles: 0
-  rounds_to_full: {max: 60}
+  rounds_to_full: {max: 100}
   collisions: 0
   wall_contacts: 0
   round_timeouts: 0

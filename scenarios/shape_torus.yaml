@@ -37,8 +37,8 @@ stop:
   max_rounds: 3000
   max_seconds: 20000
 
-# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials:
-# rounds_to_full 29-71, no vehicle off the shape.
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
+# rounds_to_full 29-82 (median 47), no vehicle off the shape.
 expect:
   success: true
   off_shape_vehicles: 0
