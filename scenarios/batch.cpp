@@ -100,6 +100,14 @@ std::vector<Variant> ExpandVariants(const std::vector<std::string>& vary) {
   return variants;
 }
 
+const controllers::SummaryValue* FindEntry(const controllers::Summary& summary,
+                                           const std::string& key) {
+  for (const auto& [k, v] : summary) {
+    if (k == key) return &v;
+  }
+  return nullptr;
+}
+
 bool NumericValue(const controllers::SummaryValue& value, double& out) {
   if (const auto* b = std::get_if<bool>(&value)) {
     out = *b ? 1.0 : 0.0;

@@ -82,6 +82,9 @@ std::string BatchSummaryJson(const BatchResult& result, const std::vector<Varian
 /// A fixed-width table of the same, for the terminal.
 std::string BatchTable(const std::vector<VariantSummary>& summaries);
 
+/// The summary entry named key, or nullptr.
+const controllers::SummaryValue* FindEntry(const controllers::Summary& summary,
+                                           const std::string& key);
 /// The numeric value of a summary entry (bool as 0/1), or false for strings and lists.
 bool NumericValue(const controllers::SummaryValue& value, double& out);
 /// True for the "never happened" value (−1) of a time-to-event key (rounds_to_*, seconds_to_*,

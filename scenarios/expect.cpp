@@ -32,13 +32,6 @@ std::string ValueText(const controllers::SummaryValue& v) {
   return "a list";
 }
 
-const controllers::SummaryValue* Find(const controllers::Summary& summary, const std::string& key) {
-  for (const auto& [k, v] : summary) {
-    if (k == key) return &v;
-  }
-  return nullptr;
-}
-
 bool Within(double v, const Expectation& e) { return v >= e.min && v <= e.max; }
 
 std::string BoundText(const Expectation& e, const std::string& key) {
@@ -78,7 +71,7 @@ ExpectationResult EachTrial(const Expectation& e, std::span<const TrialRecord> t
     bool ok = false;
     std::string shown;
     if (e.kind == Expectation::Kind::kEquals) {
-      const controllers::SummaryValue* v = Find(t.summary, e.key);
+      const controllers::SummaryValue* v = FindEntry(t.summary, e.key);
       ok = v != nullptr && *v == e.equals;
       shown = v != nullptr ? ValueText(*v) : "missing";
     } else {
@@ -100,7 +93,7 @@ ExpectationResult EachTrial(const Expectation& e, std::span<const TrialRecord> t
     for (const TrialRecord& t : trials) xs.push_back(ExpectedNumber(t.summary, e.key));
     const auto [lo, hi] = std::minmax_element(xs.begin(), xs.end());
     if (e.kind == Expectation::Kind::kEquals || std::isnan(*lo)) {
-      const controllers::SummaryValue* v = Find(trials.front().summary, e.key);
+      const controllers::SummaryValue* v = FindEntry(trials.front().summary, e.key);
       r.figure = e.key + " = " + (v ? ValueText(*v) : "missing");
     } else if (*lo == *hi) {
       r.figure = e.key + " = " + Figure(e.key, *lo);
@@ -162,7 +155,7 @@ ExpectationResult SuccessRate(const Expectation& e, std::span<const TrialRecord>
   r.bound = BoundText(e, e.key);
   size_t successes = 0;
   for (const TrialRecord& t : trials) {
-    const controllers::SummaryValue* v = Find(t.summary, "success");
+    const controllers::SummaryValue* v = FindEntry(t.summary, "success");
     const bool success = v != nullptr && *v == controllers::SummaryValue(true);
     if (success) {
       ++successes;
@@ -182,7 +175,7 @@ ExpectationResult SuccessRate(const Expectation& e, std::span<const TrialRecord>
 }  // namespace
 
 double ExpectedNumber(const controllers::Summary& summary, const std::string& key) {
-  const controllers::SummaryValue* v = Find(summary, key);
+  const controllers::SummaryValue* v = FindEntry(summary, key);
   double x = std::numeric_limits<double>::quiet_NaN();
   if (v == nullptr || !NumericValue(*v, x)) return std::numeric_limits<double>::quiet_NaN();
   return IsNeverSentinel(key, x) ? kInf : x;

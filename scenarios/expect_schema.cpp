@@ -103,9 +103,7 @@ void ReadKey(const Section& expect, const std::string& key, const controllers::S
   if (s.Has("min") || s.Has("max")) {
     Expectation each = base;
     each.kind = Expectation::Kind::kEachBound;
-    each.min = s.Number("min", each.min);
-    each.max = s.Number("max", each.max);
-    if (each.min > each.max) s.Fail("max", "must be >= min (" + yaml_reader::Short(each.min) + ")");
+    ReadBounds(s, each);
     out.push_back(each);
   }
   // the statistics in the order written

@@ -15,13 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const controllers::SummaryValue* Find(const controllers::Summary& s, const std::string& key) {
-  for (const auto& [k, v] : s) {
-    if (k == key) return &v;
-  }
-  return nullptr;
-}
-
 std::string Header(const fs::path& png, const std::string& title, const std::string& xlabel,
                    const std::string& ylabel) {
   return "set terminal pngcairo size 960,540 noenhanced font 'DejaVu Sans,11'\n"
@@ -125,7 +118,7 @@ std::string PlotRun(const RunResult& run, const std::string& scenario_name, cons
     data += FormatNumber(row[x]) + " " + FormatNumber(v) + "\n";
   }
   const auto number = [&](const std::string& key) -> std::string {
-    const controllers::SummaryValue* v = Find(run.summary, key);
+    const controllers::SummaryValue* v = FindEntry(run.summary, key);
     if (v == nullptr) return "?";
     if (const auto* i = std::get_if<int64_t>(v)) return std::to_string(*i);
     return "?";
@@ -157,7 +150,7 @@ std::string PlotTrials(const BatchResult& batch, const fs::path& png) {
       if (t.variant != v) continue;
       ++trials;
       double x = 0.0;
-      const controllers::SummaryValue* value = Find(t.summary, key);
+      const controllers::SummaryValue* value = FindEntry(t.summary, key);
       if (!t.ok || value == nullptr || !NumericValue(*value, x) || IsNeverSentinel(key, x)) {
         ++never;
         continue;
