@@ -2,6 +2,13 @@
 function(swarm3d_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  # The test files themselves at -O0: their run time is the libraries' (which keep the build's
+  # -O1), while optimizing gtest's macro expansions under the sanitizers doubled the CI build.
+  foreach(source IN LISTS ARG_SOURCES)
+    if(NOT IS_ABSOLUTE "${source}")
+      set_source_files_properties(${source} PROPERTIES COMPILE_OPTIONS -O0)
+    endif()
+  endforeach()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main swarm3d_options)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "SWARM3D_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
