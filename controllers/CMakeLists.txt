@@ -3,7 +3,7 @@
 # swarm3d_controllers (the registry) links them all.
 
 # swarm3d_lattice: the four space-filling grids of ch. 2 (nearest vertex, neighbours, vertex sets).
-add_library(swarm3d_lattice STATIC lattice.cpp)
+add_library(swarm3d_lattice STATIC lattice.cpp grid_checks.cpp)
 target_link_libraries(swarm3d_lattice PUBLIC swarm3d::core)
 add_library(swarm3d::lattice ALIAS swarm3d_lattice)
 

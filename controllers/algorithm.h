@@ -28,6 +28,8 @@ using engine::OverlayPoint;
 struct RunContext {
   engine::WorldConfig world;
   uint32_t targets_total = 0;  ///< known target count, for the known-count stop rules
+  /// The most grid vertices a grid algorithm may build in the region (scenario limits.grid_vertices).
+  uint64_t max_grid_vertices = 1000000;
 };
 
 /// The metrics.csv column that shows best how a run went, for the run's plot (--plot).
@@ -60,6 +62,9 @@ class Algorithm {
   /// searched, a smaller error), read at the end of every round; the runner stops a run whose
   /// progress has not grown for stop.no_progress_s. NaN (the default): never judged hopeless.
   virtual double Progress() const { return std::numeric_limits<double>::quiet_NaN(); }
+  /// Below this many live vehicles the goal cannot be reached (a meeting needs two): the runner
+  /// stops the run with stop_reason too_few_live_vehicles.
+  virtual uint32_t MinLiveVehicles() const { return 1; }
   /// What the run's plot shows (default: the first metric column over rounds).
   virtual Headline HeadlineMetric() const { return {}; }
   /// What to draw now (may be empty).

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "controllers/consensus.h"
+#include "controllers/grid_checks.h"
 
 namespace swarm3d::controllers {
 namespace {
@@ -594,27 +595,24 @@ AlgorithmInfo CoverageAlgorithmInfo() {
     TargetVertices targets = [vertex_set](const Lattice& lattice, const engine::Box& region) {
       return lattice.VerticesIn(region, vertex_set);
     };
-    // load-time checks: vehicles fit on the vertices; warnings: connectivity of the grid, and
-    // enough vehicles for its vertices
-    const engine::WorldConfig& w = run.world;
-    const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.region.Center()});
-    RequireSafeSpacing("grid", "the grid's vertices (sensing.range R_s sets their spacing)",
-                       probe.VertexSpacing(), w);
-    const double ratio = w.comms.range_m / w.sensing.range_m;
-    if (ratio < probe.RequiredCommRatio()) {
-      std::fprintf(stderr,
-                   "warning: coverage: R_c/R_s = %.3f is below the %.3f the %s grid needs for a "
-                   "connected network\n",
-                   ratio, probe.RequiredCommRatio(), std::string(GridName(params.grid)).c_str());
-    }
-    const size_t needed = targets(probe, w.region).size();
-    if (w.vehicle_count < needed) {
-      std::fprintf(stderr,
-                   "warning: coverage: %u vehicles for about %zu %s vertices; full coverage "
-                   "needs at least %zu vehicles\n",
-                   w.vehicle_count, needed, SetName(params.set), needed);
-    }
+    RequireUsableGrid(params.grid, run);
     return std::make_unique<CoverageAlgorithm>(params, std::move(targets), run);
+  };
+  // remarks: the grid's network, and enough vehicles for its vertices
+  info.remarks = [](const ParamSet& set, const RunContext& run) {
+    const SpreadParams params = SpreadParamsFrom(set);
+    const engine::WorldConfig& w = run.world;
+    std::vector<ParamWarning> remarks;
+    if (auto remark = ConnectivityRemark(params.grid, w)) remarks.push_back(*remark);
+    const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.region.Center()});
+    const size_t needed = probe.VerticesIn(w.region, params.set).size();
+    if (w.vehicle_count < needed) {
+      remarks.push_back({"vehicles.count", std::to_string(w.vehicle_count) + " vehicles for about " +
+                                               std::to_string(needed) + " " + SetName(params.set) +
+                                               " vertices: full coverage needs at least " +
+                                               std::to_string(needed)});
+    }
+    return remarks;
   };
   return info;
 }

@@ -531,6 +531,10 @@ AlgorithmInfo FormationAlgorithmInfo() {
     if (!(law.c0_m > c0_min)) {
       throw ParamError("c0", Format("must be > 2·V_max/u_max = %g (got %g)", c0_min, law.c0_m));
     }
+    if (params.Number("comm_period") < run.world.dt_s) {
+      throw ParamError("comm_period", Format("must be at least the time step dt = %g s (got %g)",
+                                             run.world.dt_s, params.Number("comm_period")));
+    }
     law.anonymous = params.Bool("anonymous");
     law.lambda_m = params.Number("lambda");
     if (law.anonymous && !(law.lambda_m < 0.5 * run.world.comms.range_m)) {
@@ -558,6 +562,31 @@ AlgorithmInfo FormationAlgorithmInfo() {
                        "the formation's closest slots", closest_m, run.world);
     return std::make_unique<FormationAlgorithm>(std::move(config), law, eval,
                                                 params.Number("comm_period"));
+  };
+  // remarks: keys the chosen configuration ignores, and tolerances met before anything moves
+  info.remarks = [](const ParamSet& params, const RunContext& run) {
+    std::vector<ParamWarning> remarks;
+    const std::string& configuration = params.Choice("configuration");
+    if (configuration != "list" && !params.List("slots").empty()) {
+      remarks.push_back({"slots", "only used with configuration: list (it is " + configuration + ")"});
+    }
+    if (configuration != "random" && params.Number("random_extent_m") > 0.0) {
+      remarks.push_back({"random_extent_m", "only used with configuration: random"});
+    }
+    const FormationConfig config =
+        BuildFormationConfig(params, run.world.vehicle_count, run.world.seed, run.world.trial);
+    double widest_m = 0.0;
+    for (const Vec3& a : config.slots_m) {
+      for (const Vec3& b : config.slots_m) widest_m = std::max(widest_m, engine::Distance(a, b));
+    }
+    // |e_ij| = |(x_i − x_j) − (c_i − c_j)| is at most the placement's diagonal plus the widest slots
+    const double start_bound_m = engine::Norm(run.world.placement.box.Size()) + widest_m;
+    if (params.Number("tolerance_m") >= start_bound_m) {
+      remarks.push_back({"tolerance_m", Format("%g m is more than any pair error can be at the "
+                                               "start (%g m): converged before anything moves",
+                                               params.Number("tolerance_m"), start_bound_m)});
+    }
+    return remarks;
   };
   return info;
 }

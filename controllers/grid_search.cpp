@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "controllers/consensus.h"
+#include "controllers/grid_checks.h"
 
 namespace swarm3d::controllers {
 
@@ -492,13 +493,18 @@ SearchConfig SearchConfigFrom(const ParamSet& params, const RunContext& run) {
   }
   config.vertex_set =
       params.Choice("vertex_set") == "inside" ? VertexSet::kInside : VertexSet::kCovering;
-  RequireSafeSpacing("grid", "the grid's vertices (sensing.range R_s sets their spacing)",
-                     Lattice(config.grid, run.world.sensing.range_m).VertexSpacing(), run.world);
+  RequireUsableGrid(config.grid, run);
   config.agreement_tolerance_m = params.Number("agreement_tolerance_m");
   config.agreement_rounds = static_cast<uint32_t>(params.Int("agreement_rounds"));
   config.guidance.arrival_tolerance_m = params.Number("arrival_tolerance_m");
   config.targets_total = run.targets_total;
   return config;
+}
+
+std::vector<ParamWarning> KnownCountRemarks(const RunContext& run) {
+  if (run.targets_total > 0) return {};
+  return {{"targets.static.count",
+           "no targets: the stop rule known_count (every target found) is met at the start"}};
 }
 
 Summary SearchLabels(const SearchConfig& config, const std::string& method) {
@@ -532,6 +538,10 @@ AlgorithmInfo GridSearchAlgorithmInfo() {
       return std::make_unique<GridSearchAgent>(config);
     };
     return std::make_unique<SearchAlgorithm>(run, factory, SearchLabels(config, "neighbouring"));
+  };
+  info.remarks = [](const ParamSet& params, const RunContext& run) {
+    return params.Choice("stop_rule") == "known_count" ? KnownCountRemarks(run)
+                                                       : std::vector<ParamWarning>{};
   };
   return info;
 }

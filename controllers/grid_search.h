@@ -218,6 +218,8 @@ bool ParseStopRule(std::string_view name, StopRule& rule);
 std::vector<ParamSpec> SearchGridParams();
 /// Fills the grid parts of a SearchConfig from validated params; throws ParamError.
 SearchConfig SearchConfigFrom(const ParamSet& params, const RunContext& run);
+/// The remark for a known-count stop with no targets to find (met before the search starts).
+std::vector<ParamWarning> KnownCountRemarks(const RunContext& run);
 /// The summary entries naming a search variant: method, grid, neighbourhood, vertex set, stop.
 Summary SearchLabels(const SearchConfig& config, const std::string& method);
 

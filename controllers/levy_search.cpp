@@ -130,6 +130,7 @@ AlgorithmInfo LevySearchAlgorithmInfo() {
     return std::make_unique<SearchAlgorithm>(run, factory,
                                              SearchLabels(config, params.Choice("method")));
   };
+  info.remarks = [](const ParamSet&, const RunContext& run) { return KnownCountRemarks(run); };
   return info;
 }
 

@@ -36,6 +36,15 @@ struct ParamError : std::runtime_error {
   std::string key;
 };
 
+/// A setting that is legal but likely not what the user meant (a goal met at the start, a grid
+/// whose network cannot connect). The loader prints it once per command as
+/// "FILE: warning: KEY: message"; a key with a dot ("sensing.range") is a scenario key, any
+/// other an algorithm parameter. ParamError keys follow the same rule.
+struct ParamWarning {
+  std::string key;
+  std::string message;
+};
+
 /// Validated parameter values: every spec'd key is present (defaults filled in).
 class ParamSet {
  public:

@@ -18,6 +18,8 @@ struct AlgorithmInfo {
   std::vector<ParamSpec> params;
   /// Builds the algorithm; throws ParamError for a parameter that is wrong in context.
   std::function<std::unique_ptr<Algorithm>(const ParamSet&, const RunContext&)> make;
+  /// Remarks on parameters legal but doubtful in context (the loader's warnings); may be empty.
+  std::function<std::vector<ParamWarning>(const ParamSet&, const RunContext&)> remarks;
 };
 
 /// Every algorithm swarm3d knows, in a fixed order.

@@ -117,7 +117,7 @@ void RendezvousAlgorithm::EndRound(const engine::Snapshot& snapshot,
     }
   }
   // met: every live vehicle and every estimate within meet_radius of the centre
-  if (!met_ && last_.live > 0 && last_.max_to_centroid_m <= params_.meet_radius_m &&
+  if (!met_ && last_.live >= MinLiveVehicles() && last_.max_to_centroid_m <= params_.meet_radius_m &&
       last_.estimate_spread_m <= params_.meet_radius_m) {
     met_ = true;
     time_to_meet_s_ = snapshot.time_s;
@@ -178,6 +178,20 @@ AlgorithmInfo RendezvousAlgorithmInfo() {
       throw ParamError("meet_radius_m", message);
     }
     return std::make_unique<RendezvousAlgorithm>(params);
+  };
+  info.remarks = [](const ParamSet& set, const RunContext& run) {
+    // every vehicle starts within the placement box's diagonal of every point of it
+    const double diagonal_m = engine::Norm(run.world.placement.box.Size());
+    std::vector<ParamWarning> remarks;
+    if (set.Number("meet_radius_m") >= diagonal_m) {
+      char message[160];
+      std::snprintf(message, sizeof message,
+                    "%g m holds the whole placement box (diagonal %g m): the vehicles have met "
+                    "before they move",
+                    set.Number("meet_radius_m"), diagonal_m);
+      remarks.push_back({"meet_radius_m", message});
+    }
+    return remarks;
   };
   return info;
 }

@@ -77,6 +77,8 @@ class RendezvousAlgorithm : public Algorithm {
   Summary Summarize() const override;
   /// The estimates drawing together.
   double Progress() const override { return -last_.estimate_spread_m; }
+  /// A meeting needs two: with fewer live vehicles nothing can meet.
+  uint32_t MinLiveVehicles() const override { return 2; }
   Headline HeadlineMetric() const override {
     return {"max_to_centroid_m", "largest distance to the centroid (m)", true, false,
             "time_to_meet_s"};

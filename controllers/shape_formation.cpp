@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "controllers/grid_checks.h"
+
 namespace swarm3d::controllers {
 namespace {
 
@@ -116,6 +118,35 @@ Summary ShapeAlgorithm::Summarize() const {
   return s;
 }
 
+namespace {
+
+/// The shape the parameters describe; ParamError for one that is not a shape.
+ShapeSpec ShapeFrom(const ParamSet& set) {
+  ShapeSpec shape;
+  const std::string& name = set.Choice("shape");
+  if (name == "sphere")
+    shape.kind = ShapeKind::kSphere;
+  else if (name == "cuboid")
+    shape.kind = ShapeKind::kCuboid;
+  else if (name == "torus")
+    shape.kind = ShapeKind::kTorus;
+  else if (name == "ellipsoid")
+    shape.kind = ShapeKind::kEllipsoid;
+  else
+    throw ParamError("shape", "unknown shape");
+  shape.radius_m = set.Number("radius_m");
+  shape.half_extents_m = ListToVec(set, "half_extents_m");
+  shape.major_radius_m = set.Number("major_radius_m");
+  shape.minor_radius_m = set.Number("minor_radius_m");
+  shape.semi_axes_m = ListToVec(set, "semi_axes_m");
+  if (shape.kind == ShapeKind::kTorus && shape.minor_radius_m >= shape.major_radius_m) {
+    throw ParamError("minor_radius_m", "must be below major_radius_m (a ring torus)");
+  }
+  return shape;
+}
+
+}  // namespace
+
 AlgorithmInfo ShapeAlgorithmInfo() {
   AlgorithmInfo info;
   info.name = "shape";
@@ -143,46 +174,29 @@ AlgorithmInfo ShapeAlgorithmInfo() {
     full.Set("set", std::string("inside"));
     SpreadParams params = SpreadParamsFrom(full);
     params.agree_orientation = true;
-    ShapeSpec shape;
-    const std::string& name = set.Choice("shape");
-    if (name == "sphere")
-      shape.kind = ShapeKind::kSphere;
-    else if (name == "cuboid")
-      shape.kind = ShapeKind::kCuboid;
-    else if (name == "torus")
-      shape.kind = ShapeKind::kTorus;
-    else if (name == "ellipsoid")
-      shape.kind = ShapeKind::kEllipsoid;
-    else
-      throw ParamError("shape", "unknown shape");
-    shape.radius_m = set.Number("radius_m");
-    shape.half_extents_m = ListToVec(set, "half_extents_m");
-    shape.major_radius_m = set.Number("major_radius_m");
-    shape.minor_radius_m = set.Number("minor_radius_m");
-    shape.semi_axes_m = ListToVec(set, "semi_axes_m");
-    if (shape.kind == ShapeKind::kTorus && shape.minor_radius_m >= shape.major_radius_m) {
-      throw ParamError("minor_radius_m", "must be below major_radius_m (a ring torus)");
-    }
-    // load-time remarks: connectivity, and how many vertices the shape has for the vehicles
+    const ShapeSpec shape = ShapeFrom(set);
+    RequireUsableGrid(params.grid, run);
+    return std::make_unique<ShapeAlgorithm>(params, shape, run);
+  };
+  // remarks: the grid's network, and how many vertices the shape has for the vehicles
+  info.remarks = [](const ParamSet& set, const RunContext& run) {
+    const ShapeSpec shape = ShapeFrom(set);
     const engine::WorldConfig& w = run.world;
-    const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.placement.box.Center()});
-    RequireSafeSpacing("grid", "the grid's vertices (sensing.range R_s sets their spacing)",
-                       probe.VertexSpacing(), w);
-    const double ratio = w.comms.range_m / w.sensing.range_m;
-    if (ratio < probe.RequiredCommRatio()) {
-      std::fprintf(stderr,
-                   "warning: shape: R_c/R_s = %.3f is below the %.3f the %s grid needs for a "
-                   "connected network\n",
-                   ratio, probe.RequiredCommRatio(), std::string(GridName(params.grid)).c_str());
-    }
+    std::vector<ParamWarning> remarks;
+    ParamSet full = set;
+    full.Set("set", std::string("inside"));
+    const GridKind grid = SpreadParamsFrom(full).grid;
+    if (auto remark = ConnectivityRemark(grid, w)) remarks.push_back(*remark);
+    const Lattice probe(grid, w.sensing.range_m, GridFrame{w.placement.box.Center()});
     const size_t vertices = ShapeVertices(probe, shape).size();
     if (vertices < w.vehicle_count) {
-      std::fprintf(stderr,
-                   "warning: shape: the %s has about %zu vertices for %u vehicles; the extra "
-                   "vehicles cannot sit on distinct vertices inside it\n",
-                   ShapeName(shape.kind), vertices, w.vehicle_count);
+      remarks.push_back({"shape", std::string("the ") + ShapeName(shape.kind) + " has about " +
+                                      std::to_string(vertices) + " vertices for " +
+                                      std::to_string(w.vehicle_count) +
+                                      " vehicles; the extra vehicles cannot sit on distinct "
+                                      "vertices inside it"});
     }
-    return std::make_unique<ShapeAlgorithm>(params, shape, run);
+    return remarks;
   };
   return info;
 }

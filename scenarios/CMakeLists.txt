@@ -5,6 +5,8 @@ add_library(swarm3d_scenarios STATIC
   output.cpp
   output_dir.cpp
   loader.cpp
+  load_world.cpp
+  validate.cpp
   yaml_section.cpp
   expect_schema.cpp
   expect.cpp

@@ -114,6 +114,15 @@ const std::vector<std::string>& CommonColumns() {
   return kColumns;
 }
 
+controllers::RunContext RunContextOf(const Scenario& scenario) {
+  controllers::RunContext run;
+  run.world = scenario.world;
+  const engine::TargetsConfig& t = scenario.world.targets;
+  run.targets_total = t.static_count + t.moving_count + t.intruder_count;
+  run.max_grid_vertices = scenario.limits.grid_vertices;
+  return run;
+}
+
 const controllers::Summary& CommonSummaryPrototype() {
   // the keys RunScenario writes below, in its order (runner_test holds the two together)
   static const controllers::Summary kPrototype = {
@@ -133,12 +142,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   // the algorithm, then the world with its round rule
   const controllers::AlgorithmInfo* info = controllers::FindAlgorithm(scenario.algorithm.name);
   if (info == nullptr) throw std::runtime_error("unknown algorithm " + scenario.algorithm.name);
-  controllers::RunContext run;
-  run.world = config;
-  run.targets_total =
-      config.targets.static_count + config.targets.moving_count + config.targets.intruder_count;
   const std::unique_ptr<controllers::Algorithm> algorithm =
-      info->make(scenario.algorithm.params, run);
+      info->make(scenario.algorithm.params, RunContextOf(scenario));
   if (!algorithm) throw std::runtime_error("algorithm " + info->name + " made nothing");
   engine::World world(config, algorithm->Rounds());
 
@@ -219,6 +224,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       result.stop_reason = "all_done";
     } else if (world.live_count() == 0) {
       result.stop_reason = "no_live_vehicles";
+    } else if (world.live_count() < algorithm->MinLiveVehicles()) {
+      result.stop_reason = "too_few_live_vehicles";
     } else if (world.rounds_completed() >= scenario.stop.max_rounds) {
       result.stop_reason = "max_rounds";
     } else if (world.tick() >= max_ticks) {

@@ -43,7 +43,8 @@ struct RunResult {
   uint64_t rounds = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
-  /// finished | all_done | no_live_vehicles | max_rounds | max_seconds | no_progress | interrupted
+  /// finished | all_done | no_live_vehicles | too_few_live_vehicles | max_rounds | max_seconds |
+  /// no_progress | interrupted
   std::string stop_reason;
   uint64_t state_hash = 0;  ///< World::StateHash() at the end
   int frames_written = 0;
@@ -57,6 +58,8 @@ const std::vector<std::string>& CommonColumns();
 /// The summary.json entries every run has, before the algorithm's own: keys in order, each with
 /// a value of its type (the values themselves mean nothing).
 const controllers::Summary& CommonSummaryPrototype();
+/// What the scenario's algorithm is told about its run (the loader builds it the same way).
+controllers::RunContext RunContextOf(const Scenario& scenario);
 
 /// Runs the scenario to its stop rule. Throws std::runtime_error (or ParamError) on failure.
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});

@@ -27,6 +27,15 @@ struct StopSpec {
   double no_progress_s = 1800.0;
 };
 
+/// Ceilings on the work a scenario may ask for, so that a typo cannot start a run of years or a
+/// grid that fills memory; a scenario that means it raises them (`limits:`).
+struct LimitsSpec {
+  /// vehicles × ticks (stop.max_seconds / dt); 0 = no limit. 1e10 is hours on one core.
+  double vehicle_ticks = 1e10;
+  /// vertices of a grid algorithm's grid over the region (controllers::RunContext).
+  uint64_t grid_vertices = 1000000;
+};
+
 /// One expectation of an `expect:` block on a summary key (scenarios/expect.h checks it).
 struct Expectation {
   enum class Kind {
@@ -68,6 +77,7 @@ struct Scenario {
   engine::WorldConfig world;
   AlgorithmSpec algorithm;
   StopSpec stop;
+  LimitsSpec limits;
   OutputSpec output;
   RenderSpec render;
   ExpectSpec expect;

@@ -174,7 +174,8 @@ std::vector<std::string> CandidateSets(const std::vector<TuneParam>& params,
 
 TuneResult RunTune(TuneSpec spec) {
   // integer parameters of the algorithm are tuned on integers
-  const Scenario probe = LoadScenarioFile(spec.path, spec.sets);
+  Warnings warnings;  // the command printed them when it checked the scenario
+  const Scenario probe = LoadScenarioFile(spec.path, spec.sets, &warnings);
   if (const auto* info = controllers::FindAlgorithm(probe.algorithm.name)) {
     for (TuneParam& p : spec.params) {
       for (const auto& ps : info->params) {

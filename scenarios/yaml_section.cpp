@@ -1,5 +1,6 @@
 #include "scenarios/yaml_section.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdio>
@@ -222,6 +223,31 @@ void RefuseTagsAndDeepNesting(const Context& ctx, const YAML::Node& node, const 
       RefuseTagsAndDeepNesting(ctx, node[i], path + "[" + std::to_string(i) + "]", max_depth - 1);
     }
   }
+}
+
+void FailAtPath(const Context& ctx, const YAML::Node& doc, const std::string& path,
+                const std::string& message) {
+  YAML::Mark mark;  // line 1
+  YAML::Node cursor = doc;
+  size_t begin = 0;
+  while (begin <= path.size() && cursor.IsMap()) {
+    const size_t end = std::min(path.find('.', begin), path.size());
+    const std::string key = path.substr(begin, end - begin);
+    bool found = false;
+    YAML::Node next;
+    for (const auto& pair : cursor) {
+      if (pair.first.IsScalar() && pair.first.Scalar() == key) {
+        mark = pair.first.Mark();
+        next.reset(pair.second);
+        found = true;
+        break;
+      }
+    }
+    if (!found) break;
+    cursor.reset(next);
+    begin = end + 1;
+  }
+  ctx.Fail(mark, path, message);
 }
 
 }  // namespace swarm3d::scenarios::yaml_reader

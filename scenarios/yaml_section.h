@@ -119,6 +119,11 @@ YAML::Node ReadSingleDocument(const Context& ctx, const std::string& text);
 void RefuseTagsAndDeepNesting(const Context& ctx, const YAML::Node& node, const std::string& path,
                               int max_depth = 32);
 
+/// Fails at a dotted key path of the document ("vehicles.a_max"), at the line of the deepest of
+/// its keys that the file has (a key left at its default points at its section, or line 1).
+[[noreturn]] void FailAtPath(const Context& ctx, const YAML::Node& doc, const std::string& path,
+                             const std::string& message);
+
 /// One mapping of the file: checks its keys against the allowed set and reads typed values.
 class Section {
  public:

@@ -43,6 +43,7 @@ swarm3d_add_test(formation_test SOURCES controllers/formation_test.cpp LIBS swar
 swarm3d_add_test(cli_test SOURCES scenarios/cli_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(output_test SOURCES scenarios/output_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(loader_test SOURCES scenarios/loader_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(validate_test SOURCES scenarios/validate_test.cpp LIBS swarm3d::scenarios)
 
 # engine: one executable per engine source file
 swarm3d_add_test(engine_region_test SOURCES engine/region_test.cpp LIBS swarm3d::engine)

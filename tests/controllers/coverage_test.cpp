@@ -300,7 +300,7 @@ TEST(CoverageTest, EvaluatorCountsOccupancyFromTheSnapshot) {
   EXPECT_EQ(std::get<double>(s[3].second), -1.0);  // while never full
 }
 
-TEST(CoverageTest, FactoryWarnsAboutRangeAndVehicleCount) {
+TEST(CoverageTest, RemarksOnRangeAndVehicleCount) {
   const AlgorithmInfo info = CoverageAlgorithmInfo();
   EXPECT_EQ(info.name, "coverage");
   RunContext run;
@@ -308,18 +308,26 @@ TEST(CoverageTest, FactoryWarnsAboutRangeAndVehicleCount) {
   run.world.sensing.range_m = 10.0;
   run.world.comms.range_m = 15.0;
   run.world.vehicle_count = 10;
+  const auto all = [&] {
+    std::string text;
+    for (const auto& w : info.remarks(DefaultParams(info.params), run)) {
+      text += w.key + ": " + w.message + "\n";
+    }
+    return text;
+  };
+  // the factory itself prints nothing (a batch would print it once per trial)
   testing::internal::CaptureStderr();
-  const auto algorithm = info.make(DefaultParams(info.params), run);
-  const std::string err = testing::internal::GetCapturedStderr();
-  ASSERT_NE(algorithm, nullptr);
-  EXPECT_NE(err.find("below the 1.789"), std::string::npos) << err;
-  EXPECT_NE(err.find("needs at least"), std::string::npos) << err;
-  // enough range and vehicles: silent
+  ASSERT_NE(info.make(DefaultParams(info.params), run), nullptr);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  std::string remarks = all();
+  EXPECT_NE(remarks.find("comms.range: R_c/R_s = 1.5 is below the 1.789"), std::string::npos)
+      << remarks;
+  EXPECT_NE(remarks.find("vehicles.count: 10 vehicles for about"), std::string::npos) << remarks;
+  EXPECT_NE(remarks.find("needs at least"), std::string::npos) << remarks;
+  // enough range and vehicles: nothing to say
   run.world.comms.range_m = 40.0;
   run.world.vehicle_count = 1000;
-  testing::internal::CaptureStderr();
-  info.make(DefaultParams(info.params), run);
-  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(all(), "");
 }
 
 TEST(CoverageTest, EndToEndEveryVertexHeldByOneVehicle) {

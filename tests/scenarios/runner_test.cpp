@@ -144,6 +144,18 @@ TEST(Runner, StopsWhenEveryVehicleHasFailed) {
   EXPECT_NEAR(r.sim_time_s, 1.0, 0.011);
 }
 
+// issue 13: rendezvous with 19 of 20 vehicles failed reported "met"; one vehicle meets nobody
+TEST(Runner, RendezvousStopsWhenFewerThanTwoCanMeet) {
+  std::string failures = "comms.failures.at=[";
+  for (int id = 1; id < 20; ++id) {
+    failures += (id > 1 ? ", " : "") + std::string("{id: ") + std::to_string(id) + ", time: 1}";
+  }
+  const RunResult r = RunScenario(Rendezvous({"vehicles.count=20", failures + "]"}));
+  EXPECT_EQ(r.stop_reason, "too_few_live_vehicles");
+  EXPECT_FALSE(r.success);
+  EXPECT_NEAR(r.sim_time_s, 1.0, 0.011);
+}
+
 TEST(Runner, ReportsProgress) {
   RunOptions options;
   options.progress_interval_s = 0.0;
@@ -215,7 +227,8 @@ TEST(RunnerFrames, HugeDurationsMeanNoLimitNotACrash) {
   RunOptions options;
   options.frames_dir = (dir / "frames").string();
   const RunResult r = RunScenario(
-      Rendezvous({"stop.max_rounds=3", "stop.max_seconds=1e18", "render.enabled=true",
+      Rendezvous({"stop.max_rounds=3", "stop.max_seconds=1e9", "limits.vehicle_ticks=0",
+                  "render.enabled=true",
                   "render.size=[16, 16]", "render.every_rounds=0", "render.every_seconds=1e300"}),
       options);
   EXPECT_EQ(r.stop_reason, "max_rounds");
