@@ -4,6 +4,7 @@ add_library(swarm3d_scenarios STATIC
   cli.cpp
   output.cpp
   output_dir.cpp
+  interrupt.cpp
   loader.cpp
   load_world.cpp
   validate.cpp
@@ -19,6 +20,7 @@ add_library(swarm3d_scenarios STATIC
   cmd_grids.cpp
   stats.cpp
   batch.cpp
+  batch_resume.cpp
   cmd_batch.cpp
   tune.cpp
   cmd_tune.cpp

@@ -1,11 +1,13 @@
 #include "scenarios/batch.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <sstream>
 
+#include "controllers/registry.h"
 #include "scenarios/cli.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
@@ -42,7 +44,7 @@ std::vector<std::string> SplitCommas(const std::string& text) {
 std::vector<std::string> MetricKeys(const BatchResult& result) {
   std::vector<std::string> keys;
   for (const auto& t : result.trials) {
-    if (!t.ok) continue;
+    if (!t.done || !t.ok) continue;
     for (const auto& [key, value] : t.summary) {
       double unused;
       if (IsReportedMetric(key) && NumericValue(value, unused) &&
@@ -141,6 +143,13 @@ double MetricOf(const TrialRecord& record, const std::string& key) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+bool BatchResult::Complete() const { return DoneCount() == trials.size(); }
+
+size_t BatchResult::DoneCount() const {
+  return static_cast<size_t>(
+      std::count_if(trials.begin(), trials.end(), [](const TrialRecord& t) { return t.done; }));
+}
+
 BatchResult RunBatch(const BatchSpec& spec) {
   // load every variant up front so a bad scenario fails before any trial runs
   std::vector<Scenario> scenarios;
@@ -156,35 +165,78 @@ BatchResult RunBatch(const BatchSpec& spec) {
   result.variants = spec.variants;
   const size_t total = scenarios.size() * spec.trials;
   result.trials.resize(total);
+  // the headline is the algorithm's, whichever trials this process runs
+  if (const auto* info = controllers::FindAlgorithm(scenarios.front().algorithm.name)) {
+    const auto algorithm =
+        info->make(scenarios.front().algorithm.params, RunContextOf(scenarios.front()));
+    if (algorithm != nullptr) result.headline = algorithm->HeadlineMetric();
+  }
+
+  // trials done before (--resume) go to their slots
+  std::vector<std::atomic<bool>> finished(total);
+  for (const TrialRecord& prior : spec.prior) {
+    const Scenario* base = prior.variant < scenarios.size() ? &scenarios[prior.variant] : nullptr;
+    if (base == nullptr || prior.trial < base->world.trial ||
+        prior.trial - base->world.trial >= spec.trials || prior.seed != base->world.seed) {
+      throw std::runtime_error("trial " + std::to_string(prior.trial) + " (seed " +
+                               std::to_string(prior.seed) + ") is not a trial of this batch");
+    }
+    const size_t job = prior.variant * spec.trials + (prior.trial - base->world.trial);
+    result.trials[job] = prior;
+    result.trials[job].done = true;
+    finished[job].store(true);
+  }
 
   // each job writes only its own slot, so the result is the same for any number of workers
-  std::vector<controllers::Headline> headlines(total);
-  RunJobs(
-      total, spec.jobs,
-      [&](size_t job) {
-        const size_t v = job / spec.trials;
-        TrialRecord& record = result.trials[job];
-        Scenario scenario = scenarios[v];
-        scenario.world.trial += job % spec.trials;
-        record.variant = v;
-        record.trial = scenario.world.trial;
-        record.seed = scenario.world.seed;
-        try {
-          RunResult run = spec.run ? spec.run(scenario) : RunScenario(scenario, NoFrames());
-          record.summary = std::move(run.summary);
-          headlines[job] = std::move(run.headline);
-          record.ok = true;
-        } catch (const std::exception& e) {
-          record.error = e.what();
-        }
-      },
-      spec.progress);
-  for (size_t job = 0; job < total; ++job) {
-    if (result.trials[job].ok) {
-      result.headline = headlines[job];
-      break;
+  const auto interrupted = [&] {
+    return spec.interrupt != nullptr && spec.interrupt->load(std::memory_order_relaxed);
+  };
+  RunOptions options = NoFrames();
+  options.interrupt = spec.interrupt;
+  const auto run_trial = [&](size_t job) {
+    if (finished[job].load() || interrupted()) return;
+    const size_t v = job / spec.trials;
+    TrialRecord record;
+    Scenario scenario = scenarios[v];
+    scenario.world.trial += job % spec.trials;
+    record.variant = v;
+    record.trial = scenario.world.trial;
+    record.seed = scenario.world.seed;
+    try {
+      RunResult run = spec.run ? spec.run(scenario) : RunScenario(scenario, options);
+      // a trial cut short by the interrupt is not a result
+      if (run.stop_reason == "interrupted") return;
+      record.summary = std::move(run.summary);
+      record.ok = true;
+    } catch (const std::exception& e) {
+      if (interrupted()) return;
+      record.error = e.what();
     }
-  }
+    record.done = true;
+    result.trials[job] = std::move(record);
+    finished[job].store(true, std::memory_order_release);
+  };
+  // checkpoints copy the finished slots from the calling thread while the workers go on
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  const auto progress = [&](size_t done, size_t all, double elapsed_s) {
+    if (spec.progress) spec.progress(done, all, elapsed_s);
+    if (!spec.checkpoint || done >= all ||
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() <
+            spec.checkpoint_every_s) {
+      return;
+    }
+    last_checkpoint = std::chrono::steady_clock::now();
+    BatchResult partial;
+    partial.name = result.name;
+    partial.variants = result.variants;
+    partial.headline = result.headline;
+    partial.trials.resize(total);
+    for (size_t i = 0; i < total; ++i) {
+      if (finished[i].load(std::memory_order_acquire)) partial.trials[i] = result.trials[i];
+    }
+    spec.checkpoint(partial);
+  };
+  RunJobs(total, spec.jobs, run_trial, progress);
   return result;
 }
 
@@ -195,7 +247,7 @@ std::vector<VariantSummary> SummarizeBatch(const BatchResult& result) {
     out[v].label = result.variants[v].label;
     std::vector<std::vector<double>> values(keys.size());
     for (const TrialRecord& t : result.trials) {
-      if (t.variant != v) continue;
+      if (!t.done || t.variant != v) continue;
       ++out[v].trials;
       if (!t.ok) {
         ++out[v].failures;
@@ -215,6 +267,7 @@ std::string TrialsCsv(const BatchResult& result) {
   for (const auto& k : keys) csv += "," + k;
   csv += "\n";
   for (const TrialRecord& t : result.trials) {
+    if (!t.done) continue;
     csv += CsvField(result.variants[t.variant].label) + "," + std::to_string(t.trial) + "," +
            std::to_string(t.seed) + "," + (t.ok ? "1" : "0") + "," + CsvField(t.error);
     for (const auto& k : keys) {

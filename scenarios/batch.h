@@ -2,6 +2,7 @@
 // results never depend on the number of workers, per-trial records and per-variant statistics.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -26,6 +27,7 @@ std::vector<Variant> ExpandVariants(const std::vector<std::string>& vary);
 
 /// One trial's outcome. A failed trial keeps its error message; it is never dropped.
 struct TrialRecord {
+  bool done = false;  ///< run (or read back by --resume); false: not run, the batch was stopped
   size_t variant = 0;
   uint64_t trial = 0;
   uint64_t seed = 0;
@@ -44,18 +46,31 @@ struct BatchSpec {
   std::function<void(size_t done, size_t total, double elapsed_s)> progress;
   /// Runs one trial; RunScenario without frames unless replaced (tests inject failures here).
   std::function<RunResult(const Scenario&)> run;
+  /// When set and it becomes true, no more trials start and the running ones stop at their next
+  /// tick; those are not done (the result then holds only the finished trials).
+  const std::atomic<bool>* interrupt = nullptr;
+  /// Trials already done (read back by --resume): kept as they are and not run again.
+  std::vector<TrialRecord> prior;
+  /// Called from the calling thread with the trials done so far, every checkpoint_every_s of
+  /// wall time while trials run (may be empty): what lets --resume continue after a kill.
+  std::function<void(const struct BatchResult& partial)> checkpoint;
+  double checkpoint_every_s = 30.0;
 };
 
 struct BatchResult {
   std::string name;  ///< the scenario's name
   std::vector<Variant> variants;
   std::vector<TrialRecord> trials;  ///< variant-major, trial-minor, whatever the job count
-  controllers::Headline headline;   ///< what the algorithm's runs plot (from the first trial run)
+  controllers::Headline headline;   ///< what the algorithm's runs plot
+  /// Every trial done (false after an interrupt).
+  bool Complete() const;
+  size_t DoneCount() const;
 };
 
 /// Loads every variant first (a LoadError stops the batch before any trial runs; warnings are
 /// the caller's to print), then runs trials × variants on `jobs` threads. Trial t of a scenario
-/// runs with world.trial = base + t.
+/// runs with world.trial = base + t. spec.prior trials are kept, not run; a prior record that
+/// is not a trial of this batch (variant, trial index or seed) throws std::runtime_error.
 BatchResult RunBatch(const BatchSpec& spec);
 
 struct MetricStats {

@@ -1,10 +1,13 @@
 // `swarm3d batch FILE --trials N [--jobs J] [--set k=v]... [--vary k=v1,v2,...]... [--out DIR]
-// [--format table|json] [--quiet]`: seeded trials in a worker pool, trials.csv + summary.json.
+// [--format table|json] [--quiet] [--plot] [--resume]`: seeded trials in a worker pool,
+// trials.csv + summary.json + batch.json, continued after an interrupt or a kill by --resume.
 #include <filesystem>
 #include <iostream>
 
 #include "scenarios/batch.h"
+#include "scenarios/batch_resume.h"
 #include "scenarios/cli.h"
+#include "scenarios/interrupt.h"
 #include "scenarios/commands.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
@@ -17,11 +20,32 @@ namespace {
 constexpr const char* kBatchUsage =
     "usage: swarm3d batch FILE --trials N [--jobs J] [--set key.path=value]...\n"
     "                     [--vary key.path=v1,v2,...]... [--out DIR] [--format table|json] [--quiet]\n"
-    "                     [--plot]\n"
+    "                     [--plot] [--resume] [--checkpoint SECONDS]\n"
     "Runs N seeded trials (trial t uses the scenario's seed with trial index t) of every variant,\n"
     "J at a time (default: the number of cores); results are identical whatever J.\n"
     "Writes DIR/trials.csv and DIR/summary.json (default DIR out/<name>/batch/); --plot also\n"
-    "DIR/trials.png, the distribution of the headline figure across trials (gnuplot).\n";
+    "DIR/trials.png, the distribution of the headline figure across trials (gnuplot).\n"
+    "DIR/batch.json says what was asked and how far it got: every 30 s (--checkpoint) of a batch,\n"
+    "and on SIGINT\n"
+    "or SIGTERM (exit status 130), DIR is rewritten whole with the trials done so far; --resume\n"
+    "runs only the missing ones (same FILE, --trials, --set and --vary), and the folder ends\n"
+    "byte-identical to an uninterrupted batch's.\n";
+
+/// Writes the batch folder as a unit: trials.csv, summary.json and batch.json of the trials
+/// done (all of them once complete), and trials.png when asked; prints the table when complete.
+void WriteBatchFolder(const std::filesystem::path& dir, const BatchResult& result,
+                      const BatchManifest& manifest, bool plot) {
+  StagedOutputDir staged(dir);
+  const std::vector<VariantSummary> summaries = SummarizeBatch(result);
+  WriteFileAtomic(staged.staging() / "trials.csv", TrialsCsv(result));
+  WriteFileAtomic(staged.staging() / "summary.json", BatchSummaryJson(result, summaries));
+  WriteFileAtomic(staged.staging() / "batch.json", BatchManifestJson(manifest));
+  if (plot && result.Complete()) {
+    const std::string why = PlotTrials(result, staged.staging() / "trials.png");
+    if (!why.empty()) std::cerr << "swarm3d batch: " << why << '\n';
+  }
+  staged.Commit();
+}
 
 }  // namespace
 
@@ -32,6 +56,7 @@ int CmdBatch(int argc, char** argv) {
   Format format = Format::kTable;
   bool quiet = false;
   bool plot = false;
+  bool resume = false;
   bool have_trials = false;
   spec.jobs = DefaultJobs();
   try {
@@ -60,6 +85,11 @@ int CmdBatch(int argc, char** argv) {
         quiet = true;
       } else if (args.Flag("--plot")) {
         plot = true;
+      } else if (args.Flag("--resume")) {
+        resume = true;
+      } else if (args.Value("--checkpoint", value)) {
+        spec.checkpoint_every_s = ParseNumber(value, "--checkpoint");
+        if (!(spec.checkpoint_every_s > 0)) throw UsageError("--checkpoint must be > 0 seconds");
       } else if (spec.path.empty()) {
         spec.path = args.Positional();
       } else {
@@ -91,18 +121,40 @@ int CmdBatch(int argc, char** argv) {
     const Scenario probe = LoadScenarioFile(spec.path, spec.sets);
     const std::filesystem::path dir =
         out_dir.empty() ? std::filesystem::path("out") / probe.name / "batch" : std::filesystem::path(out_dir);
-    StagedOutputDir staged(dir);
-    result = RunBatch(spec);
-    const std::vector<VariantSummary> summaries = SummarizeBatch(result);
-    WriteFileAtomic(staged.staging() / "trials.csv", TrialsCsv(result));
-    const std::string json = BatchSummaryJson(result, summaries);
-    WriteFileAtomic(staged.staging() / "summary.json", json);
-    if (plot) {
-      const std::string why = PlotTrials(result, staged.staging() / "trials.png");
-      if (!why.empty()) std::cerr << "swarm3d batch: " << why << '\n';
+    { const StagedOutputDir writable(dir); }
+    const std::string hash = ScenarioFileHash(spec.path);
+    std::string started_as = spec.path;
+    if (resume) {
+      ResumeState state = ReadResumableBatch(dir, spec, hash);
+      started_as = state.manifest.scenario;
+      spec.prior = std::move(state.done);
+      if (!quiet) {
+        std::cerr << "swarm3d batch: resuming " << DisplayDir(dir) << ": " << spec.prior.size()
+                  << " trials done, " << spec.variants.size() * spec.trials - spec.prior.size()
+                  << " to run\n";
+      }
     }
-    staged.Commit();
-    std::cout << (format == Format::kJson ? json : BatchTable(summaries));
+    const auto manifest = [&](const BatchResult& r) {
+      BatchManifest m = ManifestOf(spec, hash, r);
+      m.scenario = started_as;
+      return m;
+    };
+    const InterruptGuard interrupts;
+    spec.interrupt = &interrupts.flag();
+    spec.checkpoint = [&](const BatchResult& partial) {
+      WriteBatchFolder(dir, partial, manifest(partial), false);
+    };
+    result = RunBatch(spec);
+    WriteBatchFolder(dir, result, manifest(result), plot);
+    if (!result.Complete()) {
+      std::cerr << "swarm3d batch: interrupted after " << result.DoneCount() << " of "
+                << result.trials.size() << " trials; " << DisplayDir(dir)
+                << " holds them; continue with the same command and --resume\n";
+      return 130;
+    }
+    const std::vector<VariantSummary> summaries = SummarizeBatch(result);
+    std::cout << (format == Format::kJson ? BatchSummaryJson(result, summaries)
+                                          : BatchTable(summaries));
     size_t failures = 0;
     for (const TrialRecord& t : result.trials) {
       if (t.ok) continue;

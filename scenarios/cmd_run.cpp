@@ -1,6 +1,5 @@
 // `swarm3d run` (one scenario to its stop rule, outputs written atomically) and
 // `swarm3d algorithms` (every algorithm with its parameters, defaults and docs).
-#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -15,6 +14,7 @@
 
 #include "controllers/registry.h"
 #include "scenarios/cli.h"
+#include "scenarios/interrupt.h"
 #include "scenarios/commands.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
@@ -74,12 +74,6 @@ class ProgressLine {
   bool tty_;
   bool shown_ = false;
 };
-
-std::string DisplayDir(const std::filesystem::path& dir) {
-  std::string text = dir.lexically_normal().string();
-  if (!text.empty() && text.back() != '/') text += '/';
-  return text;
-}
 
 // text for `swarm3d algorithms`
 
@@ -185,34 +179,6 @@ void PrintAlgorithmsJson(std::ostream& out) {
   out << json.str();
 }
 
-// set by SIGINT or SIGTERM during a run: the run stops at the next tick and writes its folder
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
-
-/// SIGINT and SIGTERM stop the run gracefully while this lives; a second one acts as usual
-/// (SA_RESETHAND), so an impatient user can still kill it.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    struct sigaction action {};
-    action.sa_handler = OnInterrupt;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 }  // namespace
 
@@ -304,7 +270,7 @@ int CmdRun(int argc, char** argv) {
   RunOptions options;
   options.frames_dir = (stage / "frames").string();
   options.video_path = (stage / "run.mp4").string();
-  options.interrupt = &g_interrupted;
+  options.interrupt = &interrupts.flag();
   ProgressLine progress;
   if (!quiet) options.progress = [&progress](const RunProgress& p) { progress.Show(p); };
   RunResult result;

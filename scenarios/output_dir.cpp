@@ -40,11 +40,17 @@ bool OwnerIsGone(const std::string& name, const std::string& prefix) {
 
 }  // namespace
 
+std::string DisplayDir(const fs::path& dir) {
+  std::string text = dir.lexically_normal().string();
+  if (!text.empty() && text.back() != '/') text += '/';
+  return text;
+}
+
 bool StagedOutputDir::IsSwarm3dOutputEntry(const std::string& name) {
   static const char* const kNames[] = {"summary.json", "metrics.csv", "frames",  "run.mp4",
                                        "trials.csv",   "candidates.csv", "REPORT.md",
                                        "best.yaml",    "plots",       "metrics.png",
-                                       "trials.png",   "results.json"};
+                                       "trials.png",   "results.json", "batch.json"};
   for (const char* n : kNames) {
     if (name == n) return true;
   }

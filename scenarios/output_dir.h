@@ -8,6 +8,9 @@
 
 namespace swarm3d::scenarios {
 
+/// A folder as messages show it: normalized, ending in '/'.
+std::string DisplayDir(const std::filesystem::path& dir);
+
 class StagedOutputDir {
  public:
   /// Prepares the staging folder for final_dir: checks final_dir is new, empty or a folder of

@@ -44,6 +44,9 @@ swarm3d_add_test(cli_test SOURCES scenarios/cli_test.cpp LIBS swarm3d::scenarios
 swarm3d_add_test(output_test SOURCES scenarios/output_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(loader_test SOURCES scenarios/loader_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(validate_test SOURCES scenarios/validate_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(batch_resume_test SOURCES scenarios/batch_resume_test.cpp LIBS swarm3d::scenarios)
+target_compile_definitions(batch_resume_test PRIVATE SWARM3D_BINARY="$<TARGET_FILE:swarm3d>")
+add_dependencies(batch_resume_test swarm3d)
 
 # engine: one executable per engine source file
 swarm3d_add_test(engine_region_test SOURCES engine/region_test.cpp LIBS swarm3d::engine)
