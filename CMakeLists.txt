@@ -15,6 +15,7 @@ option(SWARM3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(SWARM3D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARM3D_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SWARM3D_BUILD_RENDER "Build the OSMesa renderer" ON)
+option(SWARM3D_LIBFUZZER "Build the loader's libFuzzer target (clang; tests/fuzz)" OFF)
 
 find_program(SWARM3D_CCACHE ccache)
 if(SWARM3D_CCACHE)
@@ -31,6 +32,10 @@ target_compile_definitions(swarm3d_options INTERFACE SWARM3D_VERSION="${PROJECT_
 if(SWARM3D_SANITIZE)
   target_compile_options(swarm3d_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(swarm3d_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(SWARM3D_LIBFUZZER)
+  # coverage feedback for libFuzzer in every library the target links
+  target_compile_options(swarm3d_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(engine)

@@ -176,6 +176,24 @@ AlgorithmInfo ShapeAlgorithmInfo() {
     params.agree_orientation = true;
     const ShapeSpec shape = ShapeFrom(set);
     RequireUsableGrid(params.grid, run);
+    // the shape's vertices are enumerated over its bounding ball: it must fit the region, and
+    // the ball's vertices the work limit
+    const double r = BoundingRadius(shape);
+    const double half_diagonal_m = 0.5 * Norm(run.world.region.Size());
+    if (!(r <= half_diagonal_m)) {
+      throw ParamError("shape", std::string("the ") + ShapeName(shape.kind) + " reaches " +
+                                    std::to_string(r) + " m from its centre, beyond the region "
+                                    "(half its diagonal is " + std::to_string(half_diagonal_m) + " m)");
+    }
+    const Lattice unit(params.grid, run.world.sensing.range_m);
+    const double rs = run.world.sensing.range_m;
+    const double cell_m3 = unit.VolumetricQuotient() * 4.18879020478639 * rs * rs * rs;
+    const double ball_vertices = std::pow(2.0 * (r + rs), 3) / cell_m3;
+    if (!(ball_vertices <= static_cast<double>(run.max_grid_vertices))) {
+      throw ParamError("sensing.range", "the shape's bounding ball holds about " +
+                                            std::to_string(static_cast<long long>(ball_vertices)) +
+                                            " grid vertices, more than limits.grid_vertices");
+    }
     return std::make_unique<ShapeAlgorithm>(params, shape, run);
   };
   // remarks: the grid's network, and how many vertices the shape has for the vehicles

@@ -105,14 +105,14 @@ void ApplySet(const Context& ctx, YAML::Node& root, const std::string& text,
   try {
     set = ParseSet(text);
   } catch (const UsageError& e) {
-    throw LoadError(ctx.file + ":" + kSetLine + ": " + e.what());
+    throw LoadError(ctx.file + ":" + kSetLine + ": " + Printable(e.what(), 200));
   }
   YAML::Node value;
   try {
     value = YAML::Load(set.value);
   } catch (const YAML::Exception& e) {
-    throw LoadError(ctx.file + ":" + kSetLine + ": " + set.key + ": cannot read value '" +
-                    set.value + "': " + e.msg);
+    throw LoadError(ctx.file + ":" + kSetLine + ": " + Printable(set.key) + ": cannot read value '" +
+                    Printable(set.value) + "': " + Printable(e.msg, 120));
   }
   std::vector<std::string> segments;
   std::stringstream keys(set.key);
@@ -126,8 +126,8 @@ void ApplySet(const Context& ctx, YAML::Node& root, const std::string& text,
     if (!child.IsDefined() || child.IsNull()) {
       child = YAML::Node(YAML::NodeType::Map);
     } else if (!child.IsMap()) {
-      throw LoadError(ctx.file + ":" + kSetLine + ": " + set.key + ": " + path +
-                      " is not a section" + Got(child));
+      throw LoadError(ctx.file + ":" + kSetLine + ": " + Printable(set.key) + ": " +
+                      Printable(path) + " is not a section" + Got(child));
     }
     cursor.reset(child);
   }
@@ -194,7 +194,7 @@ void LoadAlgorithm(const Section& root, const YAML::Node& doc,
   if (info == nullptr) {
     const YAML::Mark mark = name_node.IsDefined() ? name_node.Mark() : root.MarkOf("algorithm");
     ctx.Fail(mark, "algorithm.name",
-             "unknown algorithm '" + name + "'" + DidYouMean(name, names) +
+             "unknown algorithm '" + Printable(name) + "'" + DidYouMean(name, names) +
                  (names.empty() ? "" : "; known: " + JoinChoices(names)));
   }
   std::vector<std::string> allowed{"name"};

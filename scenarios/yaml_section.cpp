@@ -7,6 +7,8 @@
 #include <sstream>
 #include <system_error>
 
+#include <yaml-cpp/eventhandler.h>
+
 namespace swarm3d::scenarios::yaml_reader {
 
 std::string Short(double v) {
@@ -174,11 +176,43 @@ void CheckRange(const Context& ctx, const YAML::Node& node, const std::string& p
 
 // whole documents
 
+namespace {
+
+/// Where each document starts; the parser's other events are not needed.
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
 YAML::Node ReadSingleDocument(const Context& ctx, const std::string& text) {
   const auto at_line = [&](int line) { return ctx.file + ":" + std::to_string(line) + ": "; };
-  std::vector<YAML::Node> docs;
+  DocumentStarts starts;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    // yaml-cpp 0.7's LoadAll loops for ever on a stray ',' (jbeder/yaml-cpp#1040, fixed by
+    // #1319 after 0.7): count the documents with our own parser, never past the second
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+    // a "second document" where the first began is the parser stuck on a token
+    if (starts.marks.size() == 2 && starts.marks[1].pos == starts.marks[0].pos) {
+      throw LoadError(at_line(starts.marks[0].line + 1) +
+                      "YAML syntax error: a value cannot start with this character");
+    }
+    doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
     // yaml-cpp's words for a flow or quote left open at the end
@@ -186,15 +220,15 @@ YAML::Node ReadSingleDocument(const Context& ctx, const std::string& text) {
                                                 : Printable(e.msg, 120);
     throw LoadError(at_line(line) + "YAML syntax error: " + why);
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull())) {
+  if (starts.marks.empty() || (starts.marks.size() == 1 && doc.IsNull())) {
     throw LoadError(at_line(1) + "holds no scenario (the file is empty or only comments); "
                     "write at least its name, e.g. name: my_run");
   }
-  if (docs.size() > 1) {
-    throw LoadError(at_line(docs[1].Mark().is_null() ? 1 : docs[1].Mark().line + 1) +
+  if (starts.marks.size() > 1) {
+    throw LoadError(at_line(starts.marks[1].line + 1) +
                     "a second YAML document (after --- or ...); a scenario file holds one");
   }
-  return docs[0];
+  return doc;
 }
 
 void RefuseTagsAndDeepNesting(const Context& ctx, const YAML::Node& node, const std::string& path,

@@ -104,3 +104,20 @@ swarm3d_add_test(scenarios_stats_test SOURCES scenarios/stats_test.cpp LIBS swar
 swarm3d_add_test(scenarios_batch_test SOURCES scenarios/batch_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(scenarios_tune_test SOURCES scenarios/tune_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(shape_formation_test SOURCES controllers/shape_formation_test.cpp LIBS swarm3d::coverage)
+
+# fuzzing the loader and --set (tests/fuzz): a mutation driver under the sanitizers, run for
+# 30 s by every `scripts/test`; with clang, -DSWARM3D_LIBFUZZER=ON also builds a libFuzzer target
+add_library(swarm3d_fuzz_target STATIC fuzz/fuzz_target.cpp fuzz/mutator.cpp)
+target_link_libraries(swarm3d_fuzz_target PUBLIC swarm3d::scenarios swarm3d_options)
+add_executable(swarm3d_fuzz fuzz/fuzz_main.cpp)
+target_link_libraries(swarm3d_fuzz PRIVATE swarm3d_fuzz_target Threads::Threads)
+add_test(NAME fuzz_loader
+  COMMAND swarm3d_fuzz --seconds 30 --seed 1 --crash-dir ${CMAKE_CURRENT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_SOURCE_DIR}/data/check)
+set_tests_properties(fuzz_loader PROPERTIES TIMEOUT 120 LABELS fuzz
+  PASS_REGULAR_EXPRESSION "0 crashes, 0 hangs")
+if(SWARM3D_LIBFUZZER)
+  add_executable(swarm3d_libfuzzer fuzz/fuzz_target.cpp)
+  target_link_libraries(swarm3d_libfuzzer PRIVATE swarm3d::scenarios swarm3d_options)
+  target_link_options(swarm3d_libfuzzer PRIVATE -fsanitize=fuzzer)
+endif()

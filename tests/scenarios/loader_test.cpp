@@ -308,6 +308,13 @@ TEST(LoaderErrors, YamlSyntaxErrorHasItsLine) {
   EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
 }
 
+// found by tests/fuzz: yaml-cpp 0.7's LoadAll loops for ever, allocating, on a stray ','
+TEST(LoaderErrors, AStrayCommaIsASyntaxErrorNotAHang) {
+  EXPECT_EQ(ErrorOf(","),
+            "scenarios/x.yaml:1: YAML syntax error: a value cannot start with this character");
+  EXPECT_NE(ErrorOf("name: a\n,\n").find("YAML syntax error"), std::string::npos);
+}
+
 // the whole file is read, or it is refused (issue 13)
 TEST(LoaderErrors, EmptyAndCommentOnlyFilesAreRefused) {
   const std::string none =
@@ -320,7 +327,7 @@ TEST(LoaderErrors, EmptyAndCommentOnlyFilesAreRefused) {
 
 TEST(LoaderErrors, ASecondDocumentIsRefusedAtItsLine) {
   const std::string second = ": a second YAML document (after --- or ...); a scenario file holds one";
-  EXPECT_EQ(ErrorOf("name: a\n---\nname: b\n"), "scenarios/x.yaml:3" + second);
+  EXPECT_EQ(ErrorOf("name: a\n---\nname: b\n"), "scenarios/x.yaml:2" + second);  // the ---
   EXPECT_EQ(ErrorOf("name: a\n...\nvehicles: {count: 3}\n"), "scenarios/x.yaml:3" + second);
   EXPECT_EQ(ErrorOf("---\nname: a\n...\n"), "");  // one document, marked
 }
@@ -351,6 +358,10 @@ TEST(LoaderErrors, ValuesInErrorsAreEscapedAndCut) {
   EXPECT_NE(e.find("…"), std::string::npos) << e;
   const std::string ctl = ErrorOf("comms:\n  range: \"a\\nb\\x1bc\"\n");
   EXPECT_NE(ctl.find("(got \"a\\nb\\x1bc\")"), std::string::npos) << ctl;
+  // found by tests/fuzz: an unknown algorithm's name and a --set's key and value were raw
+  const std::string name = ErrorOf("algorithm: {name: \"a\\nb\"}\n");
+  EXPECT_NE(name.find("unknown algorithm 'a\\nb'"), std::string::npos) << name;
+  EXPECT_EQ(ErrorOf("name: a\n", {"seed=[\n"}).find('\n'), std::string::npos);
   // a huge unknown key is cut too, and costs no edit distance
   const std::string key = ErrorOf(std::string(1000, 'k') + ": 1\n");
   EXPECT_LT(key.size(), 200u);

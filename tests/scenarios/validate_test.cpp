@@ -77,6 +77,13 @@ TEST(Validate, RefusesAGridOverTheVertexLimitAndTheLimitCanBeRaised) {
             std::string::npos);
 }
 
+// found by tests/fuzz: a sphere of radius 4e9 m enumerated its bounding ball's vertices for ever
+TEST(Validate, RefusesAShapeLargerThanTheRegion) {
+  const std::string e = ErrorOf("shape_sphere.yaml", {"algorithm.radius_m=4294967296"});
+  EXPECT_NE(e.find("algorithm.shape: the sphere reaches"), std::string::npos) << e;
+  EXPECT_NE(e.find("beyond the region"), std::string::npos) << e;
+}
+
 TEST(Validate, RefusesVehiclesThatCannotGetGoingWithinTheRun) {
   const std::string e = ErrorOf("rendezvous.yaml", {"vehicles.a_max=1e-300"});
   EXPECT_NE(e.find(":<--set>: vehicles.a_max: reaching v_max takes"), std::string::npos) << e;
