@@ -99,6 +99,20 @@ using namespace yaml_reader;  // the checked reader: Section, Range, the convers
 
 // --set: parse "a.b.c=value" and graft the value into the tree before validation
 
+/// How often node occurs in the tree below root: more than once when a YAML alias (*name)
+/// shares it, and then changing it would change every copy.
+int Occurrences(const YAML::Node& root, const YAML::Node& node, int depth = 0) {
+  if (root.is(node)) return 1;  // an alias of itself is not followed into
+  if (depth > 64) return 0;     // deeper than a scenario may nest (refused after the sets)
+  int count = 0;
+  if (root.IsMap()) {
+    for (const auto& pair : root) count += Occurrences(pair.second, node, depth + 1);
+  } else if (root.IsSequence()) {
+    for (const auto& item : root) count += Occurrences(item, node, depth + 1);
+  }
+  return count;
+}
+
 void ApplySet(const Context& ctx, YAML::Node& root, const std::string& text,
               std::vector<std::string>& set_paths) {
   SetOverride set;
@@ -128,9 +142,15 @@ void ApplySet(const Context& ctx, YAML::Node& root, const std::string& text,
     } else if (!child.IsMap()) {
       throw LoadError(ctx.file + ":" + kSetLine + ": " + Printable(set.key) + ": " +
                       Printable(path) + " is not a section" + Got(child));
+    } else if (Occurrences(root, child) > 1) {
+      throw LoadError(ctx.file + ":" + std::to_string(child.Mark().line + 1) + ": " +
+                      Printable(path) + ": shared through a YAML alias, so --set " +
+                      Printable(set.key) + " would change every copy; write the section out");
     }
     cursor.reset(child);
   }
+  // a fresh node, not an assignment into the old one: that may be shared by an alias
+  cursor.remove(segments.back());
   cursor[segments.back()] = value;
   set_paths.push_back(set.key);
 }

@@ -53,6 +53,10 @@ inline Range Positive() { return {0.0, kInf, true, false}; }
 inline Range NonNegative() { return {0.0, kInf, false, false}; }
 inline Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
 
+/// Text safe for a one-line error: control bytes escaped (\n, \x1b), cut to about max_bytes
+/// with "…" (never inside a UTF-8 character).
+std::string Printable(std::string_view text, size_t max_bytes = 60);
+
 /// Where errors point and where warnings go.
 struct Context {
   std::string file;
@@ -72,7 +76,9 @@ struct Context {
                          const std::string& message) const {
     const std::string line =
         (mark.is_null() || FromSet(path)) ? kSetLine : std::to_string(mark.line + 1);
-    throw LoadError(file + ":" + line + ": " + (path.empty() ? "" : path + ": ") + message);
+    // a key the file wrote may hold any bytes: the path is escaped like a value
+    throw LoadError(file + ":" + line + ": " + (path.empty() ? "" : Printable(path, 120) + ": ") +
+                    message);
   }
   void Warn(const std::string& message) const {
     const std::string line = file + ": warning: " + message;
@@ -86,9 +92,6 @@ struct Context {
 
 // value descriptions and scalar conversions: each conversion fails at the node with its path
 
-/// Text safe for a one-line error: control bytes escaped (\n, \x1b), cut to about max_bytes
-/// with "…" (never inside a UTF-8 character).
-std::string Printable(std::string_view text, size_t max_bytes = 60);
 /// A value as written ("nothing", a scalar, a short flat list, "a mapping"), printable.
 std::string Describe(const YAML::Node& node);
 /// " (got VALUE)" for an error line.

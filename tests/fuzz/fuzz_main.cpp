@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -23,11 +24,16 @@
 #include <thread>
 #include <vector>
 
-#if defined(__has_include)
-#if __has_include(<sanitizer/common_interface_defs.h>)
-#include <sanitizer/common_interface_defs.h>
+// the sanitizers' death callback, when built with them (GCC's macro; clang's feature test)
+#if defined(__SANITIZE_ADDRESS__)
+#define SWARM3D_HAVE_SANITIZER_CALLBACK 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
 #define SWARM3D_HAVE_SANITIZER_CALLBACK 1
 #endif
+#endif
+#ifdef SWARM3D_HAVE_SANITIZER_CALLBACK
+#include <sanitizer/common_interface_defs.h>
 #endif
 
 #include "tests/fuzz/fuzz_target.h"
@@ -122,6 +128,11 @@ int main(int argc, char** argv) {
 #ifdef SWARM3D_HAVE_SANITIZER_CALLBACK
   __sanitizer_set_death_callback(OnDeath);
 #endif
+  // Finding() aborts: keep the input when no sanitizer callback does
+  std::signal(SIGABRT, [](int) {
+    Save("crash");
+    std::_Exit(134);
+  });
   std::set_terminate([] {
     Save("crash");
     std::abort();

@@ -315,6 +315,22 @@ TEST(LoaderErrors, AStrayCommaIsASyntaxErrorNotAHang) {
   EXPECT_NE(ErrorOf("name: a\n,\n").find("YAML syntax error"), std::string::npos);
 }
 
+// a --set through a YAML alias changed every copy of the value (issue 13)
+TEST(LoaderErrors, SetsChangeOneCopyOfAnAliasedValueOrAreRefused) {
+  const std::string text =
+      "region: {min: &corner [0, 0, 0], max: [100, 100, 100]}\n"
+      "vehicles: {count: 2, placement: {box: {min: *corner, max: [50, 50, 50]}}}\n";
+  const Scenario s = LoadScenarioString(text, "x.yaml", {"region.min=[-10, -10, -10]"});
+  EXPECT_EQ(s.world.region.min.x, -10.0);
+  EXPECT_EQ(s.world.placement.box.min.x, 0.0);  // the alias keeps the anchor's value
+  // a whole aliased section cannot be changed in one place
+  const std::string two = "targets:\n  moving: &t {count: 1, speed: 2}\n  intruders: *t\n";
+  EXPECT_EQ(ErrorOf(two), "");
+  EXPECT_EQ(ErrorOf(two, {"targets.moving.count=3"}),
+            "scenarios/x.yaml:2: targets.moving: shared through a YAML alias, so --set "
+            "targets.moving.count would change every copy; write the section out");
+}
+
 // the whole file is read, or it is refused (issue 13)
 TEST(LoaderErrors, EmptyAndCommentOnlyFilesAreRefused) {
   const std::string none =
@@ -362,6 +378,11 @@ TEST(LoaderErrors, ValuesInErrorsAreEscapedAndCut) {
   const std::string name = ErrorOf("algorithm: {name: \"a\\nb\"}\n");
   EXPECT_NE(name.find("unknown algorithm 'a\\nb'"), std::string::npos) << name;
   EXPECT_EQ(ErrorOf("name: a\n", {"seed=[\n"}).find('\n'), std::string::npos);
+  // ... and so was a key of an expect: entry (every key path is escaped now)
+  const std::string expect_key =
+      ErrorOf("expect:\n  min_separation_m: {\"mi\\nk\": 1}\n");
+  EXPECT_NE(expect_key.find("expect.min_separation_m.mi\\nk: unknown key"), std::string::npos)
+      << expect_key;
   // a huge unknown key is cut too, and costs no edit distance
   const std::string key = ErrorOf(std::string(1000, 'k') + ": 1\n");
   EXPECT_LT(key.size(), 200u);
