@@ -38,12 +38,15 @@ size_t DistinctAlong(const Lattice& lattice, const std::vector<VertexIndex>& ver
 
 }  // namespace
 
+double GridCellVolume(GridKind kind, double sensing_range_m) {
+  const double r = sensing_range_m;
+  return Lattice(kind, r).VolumetricQuotient() * 4.0 / 3.0 * kPi * r * r * r;
+}
+
 double EstimatedGridVertices(GridKind kind, const engine::WorldConfig& world) {
   const double r = world.sensing.range_m;
-  const Lattice lattice(kind, r);
-  const double cell_m3 = lattice.VolumetricQuotient() * 4.0 / 3.0 * kPi * r * r * r;
   const engine::Vec3 size = world.region.Size();
-  return (size.x + 2.0 * r) * (size.y + 2.0 * r) * (size.z + 2.0 * r) / cell_m3;
+  return (size.x + 2.0 * r) * (size.y + 2.0 * r) * (size.z + 2.0 * r) / GridCellVolume(kind, r);
 }
 
 void RequireUsableGrid(GridKind kind, const RunContext& run) {

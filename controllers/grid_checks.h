@@ -11,6 +11,9 @@
 
 namespace swarm3d::controllers {
 
+/// The volume of one Voronoi cell of the grid of R_s, m³.
+double GridCellVolume(GridKind kind, double sensing_range_m);
+
 /// The number of vertices a grid of R_s has in (about) the region: its volume grown by R_s on
 /// every side over one Voronoi cell's volume.
 double EstimatedGridVertices(GridKind kind, const engine::WorldConfig& world);

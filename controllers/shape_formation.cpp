@@ -185,10 +185,8 @@ AlgorithmInfo ShapeAlgorithmInfo() {
                                     std::to_string(r) + " m from its centre, beyond the region "
                                     "(half its diagonal is " + std::to_string(half_diagonal_m) + " m)");
     }
-    const Lattice unit(params.grid, run.world.sensing.range_m);
     const double rs = run.world.sensing.range_m;
-    const double cell_m3 = unit.VolumetricQuotient() * 4.18879020478639 * rs * rs * rs;
-    const double ball_vertices = std::pow(2.0 * (r + rs), 3) / cell_m3;
+    const double ball_vertices = std::pow(2.0 * (r + rs), 3) / GridCellVolume(params.grid, rs);
     if (!(ball_vertices <= static_cast<double>(run.max_grid_vertices))) {
       throw ParamError("sensing.range", "the shape's bounding ball holds about " +
                                             std::to_string(static_cast<long long>(ball_vertices)) +

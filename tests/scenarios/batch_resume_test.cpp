@@ -124,7 +124,7 @@ TEST_F(BatchResumeTest, RefusesAFolderOfAnotherBatch) {
   EXPECT_NE(error_of(two, hash).find("batch.json: cannot read it"), std::string::npos);
 }
 
-TEST_F(BatchResumeTest, ChecksPointsHoldOnlyFinishedTrials) {
+TEST_F(BatchResumeTest, CheckpointsHoldOnlyFinishedTrials) {
   std::vector<size_t> seen;
   BatchSpec spec = spec_;
   spec.checkpoint_every_s = 0.0;  // at every progress call

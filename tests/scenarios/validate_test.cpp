@@ -146,7 +146,7 @@ TEST(Validate, WarnsOfKeysTheChosenModeIgnores) {
             std::string::npos);
 }
 
-TEST(Validate, AlgorithmWarningsNameTheFileAndAreNotPrintedByRuns) {
+TEST(Validate, AlgorithmWarningsNameTheFile) {
   const std::string w = WarningsOf(kCoverage, {"comms.range=5"});
   EXPECT_NE(w.find(ScenarioPath(kCoverage) + ": warning: comms.range: R_c/R_s = 0.5 is below"),
             std::string::npos) << w;
