@@ -27,6 +27,9 @@ include(cmake/Swarm3dDeps.cmake)
 
 add_library(swarm3d_options INTERFACE)
 target_compile_options(swarm3d_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# nothing reads errno after a math call: without it GCC inlines sqrt and merges the repeated
+# sin/cos of one angle (the same results, bit for bit; a fifth of the crowded tick was sincos)
+target_compile_options(swarm3d_options INTERFACE -fno-math-errno)
 target_include_directories(swarm3d_options INTERFACE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(swarm3d_options INTERFACE SWARM3D_VERSION="${PROJECT_VERSION}")
 if(SWARM3D_SANITIZE)

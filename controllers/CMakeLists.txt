@@ -3,7 +3,7 @@
 # swarm3d_controllers (the registry) links them all.
 
 # swarm3d_lattice: the four space-filling grids of ch. 2 (nearest vertex, neighbours, vertex sets).
-add_library(swarm3d_lattice STATIC lattice.cpp grid_checks.cpp)
+add_library(swarm3d_lattice STATIC lattice.cpp)
 target_link_libraries(swarm3d_lattice PUBLIC swarm3d::core)
 add_library(swarm3d::lattice ALIAS swarm3d_lattice)
 
@@ -14,9 +14,15 @@ add_library(swarm3d_controllers_base STATIC
 target_link_libraries(swarm3d_controllers_base PUBLIC swarm3d::core)
 add_library(swarm3d::controllers_base ALIAS swarm3d_controllers_base)
 
+# swarm3d_grid_checks: what the grid algorithms refuse at load (spacing below the safety distance,
+# too many vertices), shared by search and coverage.
+add_library(swarm3d_grid_checks STATIC grid_checks.cpp)
+target_link_libraries(swarm3d_grid_checks PUBLIC swarm3d::lattice swarm3d::controllers_base)
+add_library(swarm3d::grid_checks ALIAS swarm3d_grid_checks)
+
 # swarm3d_search: grid random search (ch. 3) and grid-based Lévy flight with its baselines (ch. 4-5).
 add_library(swarm3d_search STATIC grid_search.cpp levy_search.cpp)
-target_link_libraries(swarm3d_search PUBLIC swarm3d::lattice swarm3d::controllers_base)
+target_link_libraries(swarm3d_search PUBLIC swarm3d::grid_checks)
 add_library(swarm3d::search ALIAS swarm3d_search)
 
 # swarm3d_formation: 3D formation building, named and anonymous (ch. 6).
@@ -36,5 +42,5 @@ add_library(swarm3d::controllers ALIAS swarm3d_controllers)
 
 # swarm3d_coverage: complete sensing coverage and shapes on the four grids (ch. 2).
 add_library(swarm3d_coverage STATIC coverage.cpp shape_formation.cpp)
-target_link_libraries(swarm3d_coverage PUBLIC swarm3d::lattice swarm3d::controllers_base)
+target_link_libraries(swarm3d_coverage PUBLIC swarm3d::grid_checks)
 add_library(swarm3d::coverage ALIAS swarm3d_coverage)

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "controllers/params.h"
+#include "controllers/turn_rate.h"
 
 namespace swarm3d::controllers {
 
@@ -39,14 +40,6 @@ constexpr double kPlaneTolerance_m_s = 1e-3;
 // horizon (RVO2 parts them within one of its 0.25 s steps; one 0.01 s tick would ask for speeds
 // no vehicle has, and a crowd would freeze in the least-violation fallback)
 constexpr double kPartingHorizons = 0.2;
-
-double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
-
-// proportional on the error, saturating at rate_max, never stepping past the error in one tick
-double TurnRate(double error_rad, double rate_max, double dt_s) {
-  const double limit = std::min(rate_max, std::abs(error_rad) / dt_s);
-  return Clamp(kTurnGain * error_rad, -limit, limit);
-}
 
 }  // namespace
 
@@ -166,8 +159,8 @@ void Avoidance::TurnToward(const engine::Pose& pose, const Vec3& direction, Comm
   // beyond the vehicle's limit is flown at the limit
   if (std::hypot(direction.x, direction.y) <= 0.05) yaw_rad = pose.yaw_rad;
   pitch_rad = Clamp(pitch_rad, -profile_.pitch_limit_rad, profile_.pitch_limit_rad);
-  double q = TurnRate(pitch_rad - pose.pitch_rad, profile_.q_max_rad_s, dt_s_);
-  double r = TurnRate(engine::WrapAngle(yaw_rad - pose.yaw_rad), profile_.r_max_rad_s, dt_s_);
+  double q = TurnRate(kTurnGain, pitch_rad - pose.pitch_rad, profile_.q_max_rad_s, dt_s_);
+  double r = TurnRate(kTurnGain, engine::WrapAngle(yaw_rad - pose.yaw_rad), profile_.r_max_rad_s, dt_s_);
   // |u| = sqrt(q² + cos²θ·r²) ≤ u_max (thesis eq. 4)
   const double cos_pitch = std::cos(pose.pitch_rad);
   const double u = std::sqrt(q * q + cos_pitch * cos_pitch * r * r);

@@ -16,12 +16,6 @@ namespace {
 
 constexpr uint32_t kMaxPerVehicleColumns = 6;  // per-pair and per-vehicle columns up to this n
 
-std::string Format(const char* fmt, double a, double b) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, fmt, a, b);
-  return buf;
-}
-
 double AngleBetween(const Vec3& a, const Vec3& b) {
   return std::atan2(Norm(engine::Cross(a, b)), Dot(a, b));
 }
@@ -529,16 +523,16 @@ AlgorithmInfo FormationAlgorithmInfo() {
     // eq. 12: the target stays beyond the turning diameter, so the turn law can always point at it
     const double c0_min = 2.0 * profile.v_max_m_s / u_max;
     if (!(law.c0_m > c0_min)) {
-      throw ParamError("c0", Format("must be > 2·V_max/u_max = %g (got %g)", c0_min, law.c0_m));
+      throw ParamError("c0", FormatNumbers("must be > 2·V_max/u_max = %g (got %g)", c0_min, law.c0_m));
     }
     if (params.Number("comm_period") < run.world.dt_s) {
-      throw ParamError("comm_period", Format("must be at least the time step dt = %g s (got %g)",
+      throw ParamError("comm_period", FormatNumbers("must be at least the time step dt = %g s (got %g)",
                                              run.world.dt_s, params.Number("comm_period")));
     }
     law.anonymous = params.Bool("anonymous");
     law.lambda_m = params.Number("lambda");
     if (law.anonymous && !(law.lambda_m < 0.5 * run.world.comms.range_m)) {
-      throw ParamError("lambda", Format("must be < R_c/2 = %g (got %g)",
+      throw ParamError("lambda", FormatNumbers("must be < R_c/2 = %g (got %g)",
                                         0.5 * run.world.comms.range_m, law.lambda_m));
     }
     law.permutation_every = static_cast<uint32_t>(params.Int("permutation_every"));
@@ -582,7 +576,7 @@ AlgorithmInfo FormationAlgorithmInfo() {
     // |e_ij| = |(x_i − x_j) − (c_i − c_j)| is at most the placement's diagonal plus the widest slots
     const double start_bound_m = engine::Norm(run.world.placement.box.Size()) + widest_m;
     if (params.Number("tolerance_m") >= start_bound_m) {
-      remarks.push_back({"tolerance_m", Format("%g m is more than any pair error can be at the "
+      remarks.push_back({"tolerance_m", FormatNumbers("%g m is more than any pair error can be at the "
                                                "start (%g m): converged before anything moves",
                                                params.Number("tolerance_m"), start_bound_m)});
     }

@@ -13,12 +13,6 @@ using engine::Vec3;
 
 namespace {
 
-std::string Format(const char* fmt, double a, double b = 0.0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, fmt, a, b);
-  return buf;
-}
-
 bool IsWholeIndex(double v, uint32_t n) {
   return v >= 0.0 && v < static_cast<double>(n) && std::floor(v) == v;
 }
@@ -172,7 +166,7 @@ FormationConfig BuildFormationConfig(const ParamSet& params, uint32_t n, uint64_
     config.slots_m = LineSlots(n, spacing_m);
   } else if (kind == "tetrahedron") {
     if (n != 4)
-      throw ParamError("configuration", Format("tetrahedron needs 4 vehicles (got %g)", n));
+      throw ParamError("configuration", FormatNumbers("tetrahedron needs 4 vehicles (got %g)", n));
     config.slots_m = TetrahedronSlots(spacing_m);
   } else if (kind == "random") {
     const double extent_param = params.Number("random_extent_m");
@@ -183,12 +177,12 @@ FormationConfig BuildFormationConfig(const ParamSet& params, uint32_t n, uint64_
     if (config.slots_m.size() != n) {
       throw ParamError(
           "random_extent_m",
-          Format("cannot fit the slots %g m apart in a cube of side %g m", spacing_m, extent_m));
+          FormatNumbers("cannot fit the slots %g m apart in a cube of side %g m", spacing_m, extent_m));
     }
   } else {
     const std::vector<double>& list = params.List("slots");
     if (list.size() != 3u * n) {
-      throw ParamError("slots", Format("needs 3·n = %g numbers (got %g)", 3.0 * n,
+      throw ParamError("slots", FormatNumbers("needs 3·n = %g numbers (got %g)", 3.0 * n,
                                        static_cast<double>(list.size())));
     }
     for (uint32_t i = 0; i < n; ++i) {
@@ -208,7 +202,7 @@ FormationConfig BuildFormationConfig(const ParamSet& params, uint32_t n, uint64_
       const double a = edge_list[k], b = edge_list[k + 1];
       if (!IsWholeIndex(a, n) || !IsWholeIndex(b, n) || a == b) {
         throw ParamError("graph_edges",
-                         Format("edge (%g, %g) needs two different slot indices in [0, n)", a, b));
+                         FormatNumbers("edge (%g, %g) needs two different slot indices in [0, n)", a, b));
       }
       const auto i = static_cast<uint32_t>(std::min(a, b)),
                  j = static_cast<uint32_t>(std::max(a, b));

@@ -11,7 +11,7 @@
 namespace swarm3d::controllers {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using engine::kPi;
 /// VertexKey holds 21 bits per coordinate, signed.
 constexpr double kMaxVerticesPerAxis = double(1 << 20);
 

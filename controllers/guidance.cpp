@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "controllers/turn_rate.h"
+
 namespace swarm3d::controllers {
 
 using engine::Command;
@@ -11,7 +13,7 @@ using engine::Vec3;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using engine::kPi;
 // a hovering vehicle only moves while its heading is within this angle of the wanted direction
 constexpr double kTurnInPlaceRad = kPi / 3.0;
 // the derived loiter circle is this many times the tightest turn at v_min
@@ -22,15 +24,6 @@ constexpr double kOrbitGain = 1.0;
 // below this horizontal distance (relative to the goal distance) the bearing is undefined
 constexpr double kVerticalEpsilon = 1e-9;
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
-
-double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
-
-// proportional on the error, saturating at rate_max, never stepping past the error in one tick
-double TurnRate(double gain, double error_rad, double rate_max, double dt_s) {
-  const double no_overshoot = std::abs(error_rad) / dt_s;
-  const double limit = std::min(rate_max, no_overshoot);
-  return Clamp(gain * error_rad, -limit, limit);
-}
 
 }  // namespace
 

@@ -13,7 +13,7 @@ namespace {
 
 using engine::Vec3;
 
-constexpr double kPi = 3.14159265358979323846;
+using engine::kPi;
 constexpr int64_t kKeyBias = int64_t{1} << 20;
 constexpr uint64_t kKeyMask = (uint64_t{1} << 21) - 1;
 

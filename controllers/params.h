@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -28,6 +29,13 @@ struct ParamSpec {
   bool max_exclusive = false;
   std::vector<std::string> choices;  ///< kChoice
 };
+
+/// printf-style text of a parameter message with up to two numbers.
+inline std::string FormatNumbers(const char* fmt, double a, double b = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
 
 /// An error in one parameter; the loader turns it into "file:line: algorithm.KEY: message".
 struct ParamError : std::runtime_error {

@@ -8,6 +8,8 @@
 
 namespace swarm3d::engine {
 
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// Strong id of a vehicle: its index in the scenario, stable for the whole run.
 struct VehicleId {
   uint32_t value = 0;
@@ -100,7 +102,6 @@ inline void HeadingAngles(const Vec3& dir, double& yaw_rad, double& pitch_rad) {
 
 /// Angle wrapped into (−π, π].
 inline double WrapAngle(double a_rad) {
-  constexpr double kPi = 3.14159265358979323846;
   a_rad = std::fmod(a_rad + kPi, 2.0 * kPi);
   if (a_rad <= 0.0) a_rad += 2.0 * kPi;
   return a_rad - kPi;

@@ -12,7 +12,6 @@
 namespace swarm3d::engine {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // redraws of one position before min_spacing_m is declared unsatisfiable
 constexpr int kMaxPlacementRedraws = 1000;
 

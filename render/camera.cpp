@@ -7,7 +7,7 @@ namespace swarm3d::render {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using engine::kPi;
 constexpr double kDegToRad = kPi / 180.0;
 // the default view: from the front-left, looking slightly down
 constexpr double kAzimuthDeg = -60.0;

@@ -88,7 +88,7 @@ std::string KindName(const controllers::ParamSpec& spec) {
   return "?";
 }
 
-std::string ValueText(const controllers::ParamValue& value) {
+std::string ParamText(const controllers::ParamValue& value) {
   struct Visitor {
     std::string operator()(bool b) const { return b ? "true" : "false"; }
     std::string operator()(int64_t i) const { return std::to_string(i); }
@@ -128,7 +128,7 @@ void PrintAlgorithmsTable(std::ostream& out) {
     for (const auto& spec : info.params) {
       const std::string range = RangeText(spec);
       out << "  " << spec.key << " (" << KindName(spec) << (range.empty() ? "" : " " + range)
-          << ", default " << ValueText(spec.default_value) << "): " << spec.doc << '\n';
+          << ", default " << ParamText(spec.default_value) << "): " << spec.doc << '\n';
     }
   }
 }

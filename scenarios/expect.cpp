@@ -24,7 +24,7 @@ std::string Figure(const std::string& key, double v) {
   return text;
 }
 
-std::string ValueText(const controllers::SummaryValue& v) {
+std::string SummaryText(const controllers::SummaryValue& v) {
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const auto* i = std::get_if<int64_t>(&v)) return std::to_string(*i);
   if (const auto* d = std::get_if<double>(&v)) return Figure("", *d);
@@ -64,7 +64,7 @@ ExpectationResult EachTrial(const Expectation& e, std::span<const TrialRecord> t
   ExpectationResult r;
   r.expectation = &e;
   r.passed = true;
-  r.bound = e.kind == Expectation::Kind::kEquals ? "expected " + ValueText(e.equals)
+  r.bound = e.kind == Expectation::Kind::kEquals ? "expected " + SummaryText(e.equals)
                                                  : BoundText(e, e.key);
   size_t failing = 0;
   for (const TrialRecord& t : trials) {
@@ -73,7 +73,7 @@ ExpectationResult EachTrial(const Expectation& e, std::span<const TrialRecord> t
     if (e.kind == Expectation::Kind::kEquals) {
       const controllers::SummaryValue* v = FindEntry(t.summary, e.key);
       ok = v != nullptr && *v == e.equals;
-      shown = v != nullptr ? ValueText(*v) : "missing";
+      shown = v != nullptr ? SummaryText(*v) : "missing";
     } else {
       const double v = ExpectedNumber(t.summary, e.key);
       ok = Within(v, e);
@@ -94,7 +94,7 @@ ExpectationResult EachTrial(const Expectation& e, std::span<const TrialRecord> t
     const auto [lo, hi] = std::minmax_element(xs.begin(), xs.end());
     if (e.kind == Expectation::Kind::kEquals || std::isnan(*lo)) {
       const controllers::SummaryValue* v = FindEntry(trials.front().summary, e.key);
-      r.figure = e.key + " = " + (v ? ValueText(*v) : "missing");
+      r.figure = e.key + " = " + (v ? SummaryText(*v) : "missing");
     } else if (*lo == *hi) {
       r.figure = e.key + " = " + Figure(e.key, *lo);
     } else {

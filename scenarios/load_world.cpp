@@ -13,7 +13,6 @@ namespace {
 using engine::Vec3;
 using namespace yaml_reader;  // the checked reader: Section, Range, the conversions
 
-constexpr double kHalfPi = 1.57079632679489661923;
 
 // sections of the schema, in file order
 
@@ -97,7 +96,7 @@ void LoadVehicles(const Section& root, engine::WorldConfig& world) {
   profile.u_max_rad_s = s.Number("u_max", profile.u_max_rad_s, Positive());
   profile.a_max_m_s2 = s.Number("a_max", profile.a_max_m_s2, Positive());
   profile.pitch_limit_rad =
-      s.Number("pitch_limit", profile.pitch_limit_rad, {0.0, kHalfPi, true, false});
+      s.Number("pitch_limit", profile.pitch_limit_rad, {0.0, engine::kPi / 2.0, true, false});
   if (profile.v_min_m_s > profile.v_max_m_s) {
     const std::string key = s.Has("v_min") ? "v_min" : "v_max";
     s.Fail(key, "v_min must be <= v_max (v_min " + Short(profile.v_min_m_s) + ", v_max " +

@@ -12,7 +12,6 @@ namespace {
 
 using namespace yaml_reader;  // Context, FailAtPath, Short
 
-constexpr double kHalfPi = 1.57079632679489661923;
 /// Ticks are counted in a uint64_t and compared with doubles: beyond 2^53 they stop being exact.
 constexpr double kMaxTicks = 9007199254740992.0;
 
@@ -81,7 +80,7 @@ void CheckMotion(const Context& ctx, const YAML::Node& doc, const Scenario& s) {
                {"vehicles.r_max", p.r_max_rad_s},
                {"vehicles.u_max", p.u_max_rad_s}};
   for (const auto& r : rates) {
-    if (std::isfinite(r.rate) && !(r.rate * w.dt_s <= kHalfPi)) {
+    if (std::isfinite(r.rate) && !(r.rate * w.dt_s <= engine::kPi / 2.0)) {
       FailAtPath(ctx, doc, r.key,
                  "turns " + Short(r.rate * w.dt_s) +
                      " rad a tick (rate·dt), more than a quarter turn; lower it or dt");

@@ -2,11 +2,12 @@
 function(swarm3d_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  # The test files themselves at -O0: their run time is the libraries' (which keep the build's
-  # -O1), while optimizing gtest's macro expansions under the sanitizers doubled the CI build.
+  # The test files themselves at -O0 and without the sanitizers' instrumentation: the sanitizers
+  # watch the libraries under test (and every heap block, through their allocator), while
+  # instrumenting and optimizing gtest's macro expansions was half of the CI build.
   foreach(source IN LISTS ARG_SOURCES)
     if(NOT IS_ABSOLUTE "${source}")
-      set_source_files_properties(${source} PROPERTIES COMPILE_OPTIONS -O0)
+      set_source_files_properties(${source} PROPERTIES COMPILE_OPTIONS "-O0;-fno-sanitize=all")
     endif()
   endforeach()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main swarm3d_options)
