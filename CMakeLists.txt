@@ -15,6 +15,7 @@ option(SWARM3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(SWARM3D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARM3D_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SWARM3D_BUILD_RENDER "Build the OSMesa renderer" ON)
+option(SWARM3D_MPI "Spread batch/tune/reproduce over MPI ranks when MPI is found" ON)
 option(SWARM3D_LIBFUZZER "Build the loader's libFuzzer target (clang; tests/fuzz)" OFF)
 
 find_program(SWARM3D_CCACHE ccache)

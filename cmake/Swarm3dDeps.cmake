@@ -21,6 +21,11 @@ if(SWARM3D_BUILD_RENDER)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   find_package(Freetype REQUIRED)
 endif()
+# Open MPI (Debian's libopenmpi-dev) spreads batch, tune and reproduce over the ranks of an MPI
+# job; without it the program is one process, as before
+if(SWARM3D_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 if(SWARM3D_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -25,6 +25,9 @@ add_library(swarm3d_scenarios STATIC
   tune.cpp
   cmd_tune.cpp
   reproduce.cpp
+  trial_codec.cpp
+  trial_farm.cpp
+  ranks.cpp
 )
 target_link_libraries(swarm3d_scenarios PUBLIC swarm3d::engine swarm3d::controllers
   Threads::Threads PRIVATE yaml-cpp NLopt::nlopt)
@@ -34,6 +37,11 @@ target_compile_definitions(swarm3d_scenarios PUBLIC
 if(TARGET swarm3d_render)
   target_link_libraries(swarm3d_scenarios PUBLIC swarm3d_render)
   target_compile_definitions(swarm3d_scenarios PUBLIC SWARM3D_HAVE_RENDER)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(swarm3d_scenarios PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(ranks.cpp PROPERTIES COMPILE_DEFINITIONS SWARM3D_HAVE_MPI
+                                                   SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 add_library(swarm3d::scenarios ALIAS swarm3d_scenarios)
 

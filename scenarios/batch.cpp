@@ -11,7 +11,9 @@
 #include "scenarios/cli.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
+#include "scenarios/ranks.h"
 #include "scenarios/runner.h"
+#include "scenarios/trial_farm.h"
 #include "scenarios/work_pool.h"
 
 namespace swarm3d::scenarios {
@@ -150,16 +152,54 @@ size_t BatchResult::DoneCount() const {
       std::count_if(trials.begin(), trials.end(), [](const TrialRecord& t) { return t.done; }));
 }
 
-BatchResult RunBatch(const BatchSpec& spec) {
-  // load every variant up front so a bad scenario fails before any trial runs
+std::vector<Scenario> LoadBatchVariants(const std::string& path, const std::vector<std::string>& sets,
+                                        const std::vector<Variant>& variants) {
   std::vector<Scenario> scenarios;
-  for (const Variant& v : spec.variants) {
-    std::vector<std::string> sets = spec.sets;
-    sets.insert(sets.end(), v.sets.begin(), v.sets.end());
+  for (const Variant& v : variants) {
+    std::vector<std::string> all = sets;
+    all.insert(all.end(), v.sets.begin(), v.sets.end());
     Warnings warnings;
-    scenarios.push_back(LoadScenarioFile(spec.path, sets, &warnings));
+    scenarios.push_back(LoadScenarioFile(path, all, &warnings));
     scenarios.back().render.enabled = false;
   }
+  return scenarios;
+}
+
+TrialRecord RunBatchTrial(const std::vector<Scenario>& variants, uint64_t trials, size_t job,
+                          const RunOptions& options, const std::function<RunResult(const Scenario&)>& run) {
+  const auto interrupted = [&] {
+    return options.interrupt != nullptr && options.interrupt->load(std::memory_order_relaxed);
+  };
+  const size_t v = job / trials;
+  TrialRecord record;
+  Scenario scenario = variants[v];
+  scenario.world.trial += job % trials;
+  record.variant = v;
+  record.trial = scenario.world.trial;
+  record.seed = scenario.world.seed;
+  try {
+    RunResult result = run ? run(scenario) : RunScenario(scenario, options);
+    // a trial cut short by the interrupt is not a result
+    if (result.stop_reason == "interrupted") return record;
+    record.summary = std::move(result.summary);
+    record.ok = true;
+  } catch (const std::exception& e) {
+    if (interrupted()) return record;
+    record.error = e.what();
+  }
+  record.done = true;
+  return record;
+}
+
+RunOptions BatchRunOptions(const std::atomic<bool>* interrupt) {
+  RunOptions options = NoFrames();
+  options.interrupt = interrupt;
+  return options;
+}
+
+BatchResult RunBatch(const BatchSpec& spec) {
+  // load every variant up front so a bad scenario fails before any trial runs
+  const std::vector<Scenario> scenarios = LoadBatchVariants(spec.path, spec.sets, spec.variants);
   BatchResult result;
   result.name = scenarios.front().name;
   result.variants = spec.variants;
@@ -191,28 +231,11 @@ BatchResult RunBatch(const BatchSpec& spec) {
   const auto interrupted = [&] {
     return spec.interrupt != nullptr && spec.interrupt->load(std::memory_order_relaxed);
   };
-  RunOptions options = NoFrames();
-  options.interrupt = spec.interrupt;
+  const RunOptions options = BatchRunOptions(spec.interrupt);
   const auto run_trial = [&](size_t job) {
     if (finished[job].load() || interrupted()) return;
-    const size_t v = job / spec.trials;
-    TrialRecord record;
-    Scenario scenario = scenarios[v];
-    scenario.world.trial += job % spec.trials;
-    record.variant = v;
-    record.trial = scenario.world.trial;
-    record.seed = scenario.world.seed;
-    try {
-      RunResult run = spec.run ? spec.run(scenario) : RunScenario(scenario, options);
-      // a trial cut short by the interrupt is not a result
-      if (run.stop_reason == "interrupted") return;
-      record.summary = std::move(run.summary);
-      record.ok = true;
-    } catch (const std::exception& e) {
-      if (interrupted()) return;
-      record.error = e.what();
-    }
-    record.done = true;
+    TrialRecord record = RunBatchTrial(scenarios, spec.trials, job, options, spec.run);
+    if (!record.done) return;
     result.trials[job] = std::move(record);
     finished[job].store(true, std::memory_order_release);
   };
@@ -236,6 +259,36 @@ BatchResult RunBatch(const BatchSpec& spec) {
     }
     spec.checkpoint(partial);
   };
+  if (RankCount() > 1) {
+    // an MPI job: the trials not done yet go out to every rank, rank 0 collects them here
+    std::vector<size_t> work;
+    for (size_t job = 0; job < total; ++job) {
+      if (!finished[job].load()) work.push_back(job);
+    }
+    const size_t prior = total - work.size();
+    TrialFarm farm;
+    farm.path = spec.path;
+    farm.sets = spec.sets;
+    farm.variants = spec.variants;
+    farm.trials = spec.trials;
+    farm.jobs = spec.jobs;
+    farm.work = std::move(work);
+    farm.interrupt = spec.interrupt;
+    farm.run_local = [&](size_t job) { return RunBatchTrial(scenarios, spec.trials, job, options, spec.run); };
+    farm.collect = [&](size_t job, TrialRecord&& record) {
+      if (!record.done) return;
+      result.trials[job] = std::move(record);
+      finished[job].store(true, std::memory_order_release);
+    };
+    farm.progress = [&](size_t done, size_t, double elapsed_s) { progress(prior + done, total, elapsed_s); };
+    farm.describe = [&](size_t job) {
+      const Scenario& base = scenarios[job / spec.trials];
+      return "trial " + std::to_string(base.world.trial + job % spec.trials) + " (seed " +
+             std::to_string(base.world.seed) + ")";
+    };
+    result.unfinished = FarmTrials(farm);
+    return result;
+  }
   RunJobs(total, spec.jobs, run_trial, progress);
   return result;
 }

@@ -62,6 +62,9 @@ struct BatchResult {
   std::vector<Variant> variants;
   std::vector<TrialRecord> trials;  ///< variant-major, trial-minor, whatever the job count
   controllers::Headline headline;   ///< what the algorithm's runs plot
+  /// In an MPI job stopped early: the trials that were running, each "trial T (seed S) on rank
+  /// R" (empty otherwise).
+  std::vector<std::string> unfinished;
   /// Every trial done (false after an interrupt).
   bool Complete() const;
   size_t DoneCount() const;
@@ -72,6 +75,17 @@ struct BatchResult {
 /// runs with world.trial = base + t. spec.prior trials are kept, not run; a prior record that
 /// is not a trial of this batch (variant, trial index or seed) throws std::runtime_error.
 BatchResult RunBatch(const BatchSpec& spec);
+
+/// The scenario of every variant (spec.sets, then the variant's), frames off: what RunBatch runs.
+std::vector<Scenario> LoadBatchVariants(const std::string& path, const std::vector<std::string>& sets,
+                                        const std::vector<Variant>& variants);
+/// Runs job `job` of a batch (variant job / trials, trial index job % trials past the variant's
+/// world.trial) with `run` (RunScenario when empty). A run cut short by options.interrupt gives a
+/// record that is not done; a run that throws, a done record with the error.
+TrialRecord RunBatchTrial(const std::vector<Scenario>& variants, uint64_t trials, size_t job,
+                          const RunOptions& options, const std::function<RunResult(const Scenario&)>& run);
+/// How a batch runs its trials: no frames, stopped by `interrupt` (may be null).
+RunOptions BatchRunOptions(const std::atomic<bool>* interrupt);
 
 struct MetricStats {
   std::string metric;

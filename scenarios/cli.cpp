@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <thread>
 
+#include "scenarios/ranks.h"
+
 namespace swarm3d::scenarios {
 
 ArgReader::ArgReader(int argc, char** argv) : args_(argv, argv + argc) {}
@@ -134,7 +136,11 @@ unsigned ParseJobs(std::string_view text) {
   return static_cast<unsigned>(jobs);
 }
 
-unsigned DefaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+unsigned DefaultJobs() {
+  // the machine's cores, shared among the ranks of an MPI job that run on it
+  const unsigned ranks_here = static_cast<unsigned>(std::max(1, LocalRankCount()));
+  return std::max(1u, std::thread::hardware_concurrency() / ranks_here);
+}
 
 void PrintPoolProgress(std::string_view command, std::string_view unit, size_t done, size_t total,
                        double elapsed_s) {

@@ -5,6 +5,8 @@
 #include <string_view>
 
 #include "scenarios/commands.h"
+#include "scenarios/ranks.h"
+#include "scenarios/trial_farm.h"
 
 namespace {
 
@@ -37,9 +39,7 @@ void PrintUsage(std::ostream& out) {
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   if (argc < 2) {
     PrintUsage(std::cerr);
     return 2;
@@ -64,4 +64,15 @@ int main(int argc, char** argv) {
   }
   std::cerr << "swarm3d: unknown command '" << name << "' (see swarm3d --help)\n";
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // under mpirun, rank 0 runs the command and the other ranks serve it trials
+  const swarm3d::scenarios::MpiSession mpi(argc, argv);
+  if (swarm3d::scenarios::Rank() != 0) return swarm3d::scenarios::ServeTrials();
+  const int status = Main(argc, argv);
+  swarm3d::scenarios::ReleaseRanks(status);
+  return status;
 }

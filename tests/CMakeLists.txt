@@ -106,6 +106,27 @@ swarm3d_add_test(scenarios_batch_test SOURCES scenarios/batch_test.cpp LIBS swar
 swarm3d_add_test(scenarios_tune_test SOURCES scenarios/tune_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(shape_formation_test SOURCES controllers/shape_formation_test.cpp LIBS swarm3d::coverage)
 
+# MPI: batch and tune under `mpirun -np 2` write byte-identical folders to one process's
+swarm3d_add_test(trial_codec_test SOURCES scenarios/trial_codec_test.cpp LIBS swarm3d::scenarios)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  set(mpi_cases
+    "batch|${PROJECT_SOURCE_DIR}/scenarios/rendezvous.yaml|--trials|8"
+    "tune|${PROJECT_SOURCE_DIR}/scenarios/rendezvous.yaml|--param|comms.range=20:60:3|--objective|rounds|--trials|3")
+  foreach(args IN LISTS mpi_cases)
+    string(REGEX MATCH "^[a-z]+" command "${args}")
+    add_test(NAME mpi.${command}_matches_one_process
+      COMMAND ${CMAKE_COMMAND} -DSWARM3D=$<TARGET_FILE:swarm3d> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+              -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_${command} -DARGS=${args}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.cmake)
+    # Open MPI's own allocations outlive MPI_Finalize: LeakSanitizer would report them as ours
+    set_tests_properties(mpi.${command}_matches_one_process PROPERTIES PROCESSORS 2 TIMEOUT 600
+      LABELS mpi ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endforeach()
+else()
+  add_test(NAME mpi.skipped COMMAND sh -c "echo 'MPI is not built (libopenmpi-dev not found): the MPI tests are skipped'; exit 77")
+  set_tests_properties(mpi.skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS mpi)
+endif()
+
 # fuzzing the loader and --set (tests/fuzz): a mutation driver under the sanitizers, run for
 # 30 s by every `scripts/test`; with clang, -DSWARM3D_LIBFUZZER=ON also builds a libFuzzer target
 add_library(swarm3d_fuzz_target STATIC fuzz/fuzz_target.cpp fuzz/mutator.cpp)
