@@ -147,6 +147,10 @@ int CmdBatch(int argc, char** argv) {
     result = RunBatch(spec);
     WriteBatchFolder(dir, result, manifest(result), plot);
     if (!result.Complete()) {
+      // under MPI, the trials that were still running (on a rank that died, or being stopped)
+      for (const std::string& t : result.unfinished) {
+        std::cerr << "swarm3d batch: " << t << " did not finish\n";
+      }
       std::cerr << "swarm3d batch: interrupted after " << result.DoneCount() << " of "
                 << result.trials.size() << " trials; " << DisplayDir(dir)
                 << " holds them; continue with the same command and --resume\n";

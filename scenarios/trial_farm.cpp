@@ -23,8 +23,9 @@ enum Tag : int { kBegin = 1, kAsk = 2, kJob = 3, kQuit = 4 };
 constexpr uint64_t kNoJob = UINT64_MAX;
 // how long a thread that talks to the other ranks waits between looks at its queues
 constexpr auto kPoll = std::chrono::milliseconds(1);
-// after an interrupt, rank 0 waits this long for the trials running elsewhere to come back
-constexpr double kStopGrace_s = 3.0;
+// after an interrupt, rank 0 waits this long for the trials running elsewhere to come back (they
+// got the signal too and stop at their next tick); mpirun's SIGKILL follows its SIGTERM soon
+constexpr double kStopGrace_s = 0.5;
 constexpr double kProgressEvery_s = 0.1;
 
 using Clock = std::chrono::steady_clock;
@@ -177,7 +178,7 @@ std::vector<std::string> FarmTrials(const TrialFarm& farm) {
   std::vector<bool> heard(ranks, false);
   size_t collected = 0;
   const auto take = [&](size_t job, TrialRecord&& record) {
-    {
+    if (record.done) {  // a trial cut short by the interrupt still counts as running
       const std::lock_guard lock(hand_out);
       running.erase(job);
     }
