@@ -113,6 +113,7 @@ struct BareBullet {
       bodies.push_back(std::make_unique<btRigidBody>(info));
       btRigidBody* b = bodies.back().get();
       b->setAngularFactor(0);
+      b->setFlags(b->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);  // as engine/vehicle.cpp
       b->setActivationState(DISABLE_DEACTIVATION);
       b->setLinearVelocity(bt(engine::Centreline(v.pose) * kSpeedMS));
       world.addRigidBody(b, 1 << 6, 1 << 7);

@@ -34,8 +34,9 @@ std::vector<Pose> PlaceVehicles(const WorldConfig& config);
 /// A vehicle's rigid body and the state behind its actuation.
 class Vehicle {
  public:
-  /// A dynamic sphere body of the profile's mass at pose, using the shared shape.
-  Vehicle(const VehicleProfile& profile, btCollisionShape* shape, const Pose& pose);
+  /// A dynamic sphere body of the profile's mass at pose, using the shared shape, stepped by dt_s
+  /// (which decides whether swept-sphere CCD could ever act on it).
+  Vehicle(const VehicleProfile& profile, btCollisionShape* shape, const Pose& pose, double dt_s);
   ~Vehicle();
   Vehicle(Vehicle&&) noexcept;
   Vehicle& operator=(Vehicle&&) noexcept;

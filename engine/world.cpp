@@ -173,7 +173,7 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules)
   positions.reserve(n);
   snapshot.vehicles.resize(n);
   for (uint32_t i = 0; i < n; ++i) {
-    vehicles.emplace_back(config.profile, &sphere, poses[i]);
+    vehicles.emplace_back(config.profile, &sphere, poses[i], config.dt_s);
     dynamics.addRigidBody(vehicles.back().body(), kVehicleGroup, vehicle_mask);
     VehicleState& s = snapshot.vehicles[i];
     s.id = VehicleId{i};
