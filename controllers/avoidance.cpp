@@ -160,7 +160,8 @@ void Avoidance::TurnToward(const engine::Pose& pose, const Vec3& direction, Comm
   if (std::hypot(direction.x, direction.y) <= 0.05) yaw_rad = pose.yaw_rad;
   pitch_rad = Clamp(pitch_rad, -profile_.pitch_limit_rad, profile_.pitch_limit_rad);
   double q = TurnRate(kTurnGain, pitch_rad - pose.pitch_rad, profile_.q_max_rad_s, dt_s_);
-  double r = TurnRate(kTurnGain, engine::WrapAngle(yaw_rad - pose.yaw_rad), profile_.r_max_rad_s, dt_s_);
+  double r = TurnRate(kTurnGain, engine::WrapAngle(yaw_rad - pose.yaw_rad), profile_.r_max_rad_s,
+                      dt_s_);
   // |u| = sqrt(q² + cos²θ·r²) ≤ u_max (thesis eq. 4)
   const double cos_pitch = std::cos(pose.pitch_rad);
   const double u = std::sqrt(q * q + cos_pitch * cos_pitch * r * r);

@@ -152,7 +152,8 @@ size_t BatchResult::DoneCount() const {
       std::count_if(trials.begin(), trials.end(), [](const TrialRecord& t) { return t.done; }));
 }
 
-std::vector<Scenario> LoadBatchVariants(const std::string& path, const std::vector<std::string>& sets,
+std::vector<Scenario> LoadBatchVariants(const std::string& path,
+                                        const std::vector<std::string>& sets,
                                         const std::vector<Variant>& variants) {
   std::vector<Scenario> scenarios;
   for (const Variant& v : variants) {
@@ -166,7 +167,8 @@ std::vector<Scenario> LoadBatchVariants(const std::string& path, const std::vect
 }
 
 TrialRecord RunBatchTrial(const std::vector<Scenario>& variants, uint64_t trials, size_t job,
-                          const RunOptions& options, const std::function<RunResult(const Scenario&)>& run) {
+                          const RunOptions& options,
+                          const std::function<RunResult(const Scenario&)>& run) {
   const auto interrupted = [&] {
     return options.interrupt != nullptr && options.interrupt->load(std::memory_order_relaxed);
   };
@@ -274,13 +276,17 @@ BatchResult RunBatch(const BatchSpec& spec) {
     farm.jobs = spec.jobs;
     farm.work = std::move(work);
     farm.interrupt = spec.interrupt;
-    farm.run_local = [&](size_t job) { return RunBatchTrial(scenarios, spec.trials, job, options, spec.run); };
+    farm.run_local = [&](size_t job) {
+      return RunBatchTrial(scenarios, spec.trials, job, options, spec.run);
+    };
     farm.collect = [&](size_t job, TrialRecord&& record) {
       if (!record.done) return;
       result.trials[job] = std::move(record);
       finished[job].store(true, std::memory_order_release);
     };
-    farm.progress = [&](size_t done, size_t, double elapsed_s) { progress(prior + done, total, elapsed_s); };
+    farm.progress = [&](size_t done, size_t, double elapsed_s) {
+      progress(prior + done, total, elapsed_s);
+    };
     farm.describe = [&](size_t job) {
       const Scenario& base = scenarios[job / spec.trials];
       return "trial " + std::to_string(base.world.trial + job % spec.trials) + " (seed " +

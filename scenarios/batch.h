@@ -77,13 +77,15 @@ struct BatchResult {
 BatchResult RunBatch(const BatchSpec& spec);
 
 /// The scenario of every variant (spec.sets, then the variant's), frames off: what RunBatch runs.
-std::vector<Scenario> LoadBatchVariants(const std::string& path, const std::vector<std::string>& sets,
+std::vector<Scenario> LoadBatchVariants(const std::string& path,
+                                        const std::vector<std::string>& sets,
                                         const std::vector<Variant>& variants);
 /// Runs job `job` of a batch (variant job / trials, trial index job % trials past the variant's
 /// world.trial) with `run` (RunScenario when empty). A run cut short by options.interrupt gives a
 /// record that is not done; a run that throws, a done record with the error.
 TrialRecord RunBatchTrial(const std::vector<Scenario>& variants, uint64_t trials, size_t job,
-                          const RunOptions& options, const std::function<RunResult(const Scenario&)>& run);
+                          const RunOptions& options,
+                          const std::function<RunResult(const Scenario&)>& run);
 /// How a batch runs its trials: no frames, stopped by `interrupt` (may be null).
 RunOptions BatchRunOptions(const std::atomic<bool>* interrupt);
 

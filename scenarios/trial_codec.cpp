@@ -50,10 +50,18 @@ TrialRecord Read(ByteReader& r) {
   for (uint64_t e = 0; e < entries; ++e) {
     std::string key = r.Text();
     switch (static_cast<Kind>(r.Byte())) {
-      case Kind::kBool: t.summary.emplace_back(std::move(key), r.Byte() != 0); break;
-      case Kind::kInt: t.summary.emplace_back(std::move(key), static_cast<int64_t>(r.U64())); break;
-      case Kind::kNumber: t.summary.emplace_back(std::move(key), r.Number()); break;
-      case Kind::kText: t.summary.emplace_back(std::move(key), r.Text()); break;
+      case Kind::kBool:
+        t.summary.emplace_back(std::move(key), r.Byte() != 0);
+        break;
+      case Kind::kInt:
+        t.summary.emplace_back(std::move(key), static_cast<int64_t>(r.U64()));
+        break;
+      case Kind::kNumber:
+        t.summary.emplace_back(std::move(key), r.Number());
+        break;
+      case Kind::kText:
+        t.summary.emplace_back(std::move(key), r.Text());
+        break;
       case Kind::kList: {
         const uint64_t n = r.U64();
         std::vector<double> list;
@@ -61,7 +69,8 @@ TrialRecord Read(ByteReader& r) {
         t.summary.emplace_back(std::move(key), std::move(list));
         break;
       }
-      default: throw std::runtime_error("trial record: unknown value kind");
+      default:
+        throw std::runtime_error("trial record: unknown value kind");
     }
   }
   return t;
@@ -84,7 +93,8 @@ void ByteReader::Need(uint64_t n) const {
 uint64_t ByteReader::U64() {
   Need(8);
   uint64_t v = 0;
-  for (size_t b = 0; b < 8; ++b) v |= static_cast<uint64_t>(static_cast<uint8_t>(in_[at_ + b])) << (8 * b);
+  for (size_t b = 0; b < 8; ++b)
+    v |= static_cast<uint64_t>(static_cast<uint8_t>(in_[at_ + b])) << (8 * b);
   at_ += 8;
   return v;
 }

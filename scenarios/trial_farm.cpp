@@ -29,7 +29,9 @@ constexpr double kStopGrace_s = 0.5;
 constexpr double kProgressEvery_s = 0.1;
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double Since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // finished records, from the threads that run trials to the thread that talks to the other ranks
 class Outbox {
@@ -116,7 +118,8 @@ void ServeBatch(const std::vector<Scenario>& scenarios, uint64_t trials, unsigne
   for (unsigned t = 0; t < jobs; ++t) SendBytes(0, kAsk, AskMessage(jobs, nullptr));
   unsigned retired = 0;
   while (retired < jobs) {
-    for (const auto& finished : outbox.TakeAll(kPoll)) SendBytes(0, kAsk, AskMessage(jobs, &finished));
+    for (const auto& finished : outbox.TakeAll(kPoll))
+      SendBytes(0, kAsk, AskMessage(jobs, &finished));
     std::string bytes;
     int from = 0, tag = 0;
     while (PollBytes(0, kJob, bytes, from, tag)) {
@@ -168,7 +171,8 @@ std::vector<std::string> FarmTrials(const TrialFarm& farm) {
   std::vector<std::thread> threads;
   for (unsigned t = 0; t < jobs; ++t) {
     threads.emplace_back([&] {
-      for (uint64_t job = next(0); job != kNoJob; job = next(0)) outbox.Put(job, farm.run_local(job));
+      for (uint64_t job = next(0); job != kNoJob; job = next(0))
+        outbox.Put(job, farm.run_local(job));
       ++local_done;
     });
   }
@@ -211,14 +215,16 @@ std::vector<std::string> FarmTrials(const TrialFarm& farm) {
     }
     bool others_done = true;
     for (int r = 1; r < ranks; ++r) others_done = others_done && heard[r] && retired[r] == slots[r];
-    if (others_done && local_done.load() == jobs && (collected == farm.work.size() || stopped())) break;
+    if (others_done && local_done.load() == jobs && (collected == farm.work.size() || stopped()))
+      break;
     if (stopped()) {
       if (!stop_seen) stop_seen = Clock::now();
       if (Since(*stop_seen) > kStopGrace_s) break;
     }
   }
   for (auto& t : threads) t.join();
-  for (auto& [job, record] : outbox.TakeAll(std::chrono::milliseconds(0))) take(job, std::move(record));
+  for (auto& [job, record] : outbox.TakeAll(std::chrono::milliseconds(0)))
+    take(job, std::move(record));
   if (farm.progress) farm.progress(collected, farm.work.size(), Since(start));
 
   std::vector<std::string> unfinished;
@@ -257,7 +263,8 @@ int ServeTrials() {
       scenarios = LoadBatchVariants(path, sets, variants);
     } catch (const std::exception& e) {
       // rank 0 loaded it, so this machine sees another file (or none): the others run its share
-      std::cerr << "swarm3d (rank " << Rank() << "): runs no trials of this batch: " << e.what() << '\n';
+      std::cerr << "swarm3d (rank " << Rank() << "): runs no trials of this batch: " << e.what()
+                << '\n';
       SendBytes(0, kAsk, AskMessage(0, nullptr));
       continue;
     }
@@ -266,7 +273,8 @@ int ServeTrials() {
 }
 
 void ReleaseRanks(int status) {
-  for (int r = 1; r < RankCount(); ++r) SendBytes(r, kQuit, U64Message(static_cast<uint64_t>(status)));
+  for (int r = 1; r < RankCount(); ++r)
+    SendBytes(r, kQuit, U64Message(static_cast<uint64_t>(status)));
 }
 
 }  // namespace swarm3d::scenarios

@@ -24,8 +24,8 @@ struct TrialFarm {
   std::vector<size_t> work;  ///< the jobs to run (variant-major: variant · trials + trial)
   /// Once true, no more trials are handed out, and rank 0 waits a few seconds for those running.
   const std::atomic<bool>* interrupt = nullptr;
-  std::function<TrialRecord(size_t job)> run_local;                 ///< on rank 0's own threads
-  std::function<void(size_t job, TrialRecord&& record)> collect;     ///< on the calling thread
+  std::function<TrialRecord(size_t job)> run_local;               ///< on rank 0's own threads
+  std::function<void(size_t job, TrialRecord&& record)> collect;  ///< on the calling thread
   std::function<void(size_t done, size_t total, double elapsed_s)> progress;  ///< ~10 times/s
   std::function<std::string(size_t job)> describe;  ///< "trial T (seed S)", for what was cut off
 };

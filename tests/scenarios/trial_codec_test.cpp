@@ -43,14 +43,16 @@ void ExpectSame(const TrialRecord& a, const TrialRecord& b) {
     ASSERT_EQ(a.summary[i].second.index(), b.summary[i].second.index()) << a.summary[i].first;
     if (const auto* d = std::get_if<double>(&a.summary[i].second)) {
       // bits, so NaN compares too
-      EXPECT_EQ(std::bit_cast<uint64_t>(*d), std::bit_cast<uint64_t>(std::get<double>(b.summary[i].second)));
+      EXPECT_EQ(std::bit_cast<uint64_t>(*d),
+                std::bit_cast<uint64_t>(std::get<double>(b.summary[i].second)));
     } else if (!std::holds_alternative<std::vector<double>>(a.summary[i].second)) {
       EXPECT_EQ(a.summary[i].second, b.summary[i].second) << a.summary[i].first;
     } else {
       const auto& x = std::get<std::vector<double>>(a.summary[i].second);
       const auto& y = std::get<std::vector<double>>(b.summary[i].second);
       ASSERT_EQ(x.size(), y.size());
-      for (size_t k = 0; k < x.size(); ++k) EXPECT_EQ(std::bit_cast<uint64_t>(x[k]), std::bit_cast<uint64_t>(y[k]));
+      for (size_t k = 0; k < x.size(); ++k)
+        EXPECT_EQ(std::bit_cast<uint64_t>(x[k]), std::bit_cast<uint64_t>(y[k]));
     }
   }
 }
