@@ -16,26 +16,19 @@
 #include <string>
 
 #include "scenarios/output.h"
+#include "tests/scenarios/test_dir.h"
 
 namespace swarm3d::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test_support::ReadAll;
 
 class BatchResumeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("swarm3d_batch_resume_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = test_support::FreshTestDir("swarm3d_batch_resume_");
     fs::create_directories(dir_ / "out");
     const char* root = std::getenv("SWARM3D_SOURCE_DIR");
     ASSERT_NE(root, nullptr) << "SWARM3D_SOURCE_DIR is not set (run via ctest)";

@@ -15,18 +15,14 @@
 
 #include "scenarios/cli.h"
 #include "scenarios/loader.h"
+#include "tests/scenarios/test_dir.h"
 
 namespace swarm3d::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::ReadAll;
 
 // a 4-vehicle rendezvous that meets in a few rounds, with an expect: block
 std::string Scenario4(const std::string& expect) {
@@ -38,11 +34,7 @@ std::string Scenario4(const std::string& expect) {
 class CheckTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("swarm3d_check_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_support::FreshTestDir("swarm3d_check_");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

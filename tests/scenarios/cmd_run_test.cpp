@@ -14,28 +14,20 @@
 #include <vector>
 
 #include "scenarios/commands.h"
+#include "tests/scenarios/test_dir.h"
 
 namespace swarm3d::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::ReadAll;
 
 /// A fresh working folder per test, removed at the end.
 class CmdRunTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("swarm3d_cmd_run_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_support::FreshTestDir("swarm3d_cmd_run_");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -9,27 +9,18 @@
 #include <limits>
 #include <sstream>
 
+#include "tests/scenarios/test_dir.h"
+
 namespace swarm3d::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::ReadAll;
 
 /// A fresh folder under the system temp dir, removed at the end of the test.
 struct TempDir {
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("swarm3d_output_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
+  TempDir() : path(test_support::FreshTestDir("swarm3d_output_test_")) {}
   ~TempDir() { fs::remove_all(path); }
   fs::path path;
 };

@@ -1,6 +1,7 @@
 // Run and batch plots: gnuplot draws the headline metric into a PNG of the expected size, the
 // scratch files go, and paths with quotes survive. Skipped where gnuplot is not installed.
 #include "scenarios/plot.h"
+#include "tests/scenarios/test_dir.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -22,10 +23,7 @@ class PlotTest : public ::testing::Test {
   void SetUp() override {
     if (!HaveGnuplot()) GTEST_SKIP() << "gnuplot is not installed";
     // a quote and a space in the folder, as a user's --out may have
-    dir_ = fs::temp_directory_path() / ("swarm3d plot's " + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_support::FreshTestDir("swarm3d plot's ");
   }
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
