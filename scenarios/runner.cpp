@@ -32,6 +32,11 @@ uint64_t TicksIn(double t_s, double dt_s) {
   return static_cast<uint64_t>(std::max(1.0, ticks));
 }
 
+}  // namespace
+
+// named (not anonymous): ScenarioRun::Impl holds one
+namespace run_detail {
+
 /// Records frames at the render cadence; without a renderer in the build it refuses frames.
 class Frames {
  public:
@@ -106,7 +111,7 @@ class Frames {
 #endif
 };
 
-}  // namespace
+}  // namespace run_detail
 
 const std::vector<std::string>& CommonColumns() {
   static const std::vector<std::string> kColumns = {"round", "time_s", "live", "path_length_m",
@@ -135,156 +140,211 @@ const controllers::Summary& CommonSummaryPrototype() {
   return kPrototype;
 }
 
-RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
-  const Clock::time_point wall_start = Clock::now();
-  const engine::WorldConfig& config = scenario.world;
-
-  // the algorithm, then the world with its round rule
-  const controllers::AlgorithmInfo* info = controllers::FindAlgorithm(scenario.algorithm.name);
-  if (info == nullptr) throw std::runtime_error("unknown algorithm " + scenario.algorithm.name);
-  const std::unique_ptr<controllers::Algorithm> algorithm =
-      info->make(scenario.algorithm.params, RunContextOf(scenario));
-  if (!algorithm) throw std::runtime_error("algorithm " + info->name + " made nothing");
-  engine::World world(config, algorithm->Rounds());
-
-  // one agent per vehicle, bound to its vehicle
-  std::vector<std::unique_ptr<controllers::Agent>> owned;
-  std::vector<controllers::Agent*> agents;
-  for (uint32_t i = 0; i < config.vehicle_count; ++i) {
-    owned.push_back(algorithm->MakeAgent(engine::VehicleId{i}));
-    controllers::AgentContext context;
-    context.id = engine::VehicleId{i};
-    context.vehicle_count = config.vehicle_count;
-    context.profile = config.profile;
-    context.region = config.region;
-    context.sensing_range_m = config.sensing.range_m;
-    context.comm_range_m = config.comms.range_m;
-    context.dt_s = config.dt_s;
-    context.seed = config.seed;
-    context.trial = config.trial;
-    context.avoidance = config.avoidance;
-    owned.back()->Reset(context);
-    agents.push_back(owned.back().get());
+struct ScenarioRun::Impl {
+  Impl(const Scenario& s, const RunOptions& o, const AgentOverride& override_agent)
+      : scenario(s),
+        options(o),
+        wall_start(Clock::now()),
+        info(controllers::FindAlgorithm(s.algorithm.name)),
+        algorithm(MakeAlgorithm(s, info)),
+        world(s.world, algorithm->Rounds()),
+        frames(s, o),
+        max_ticks(TicksIn(s.stop.max_seconds, s.world.dt_s)),
+        last_progress(wall_start) {
+    const engine::WorldConfig& config = scenario.world;
+    // one agent per vehicle, bound to its vehicle: the override's where it makes one
+    for (uint32_t i = 0; i < config.vehicle_count; ++i) {
+      const engine::VehicleId id{i};
+      std::unique_ptr<controllers::Agent> agent = override_agent ? override_agent(id) : nullptr;
+      if (!agent) agent = algorithm->MakeAgent(id);
+      controllers::AgentContext context;
+      context.id = id;
+      context.vehicle_count = config.vehicle_count;
+      context.profile = config.profile;
+      context.region = config.region;
+      context.sensing_range_m = config.sensing.range_m;
+      context.comm_range_m = config.comms.range_m;
+      context.dt_s = config.dt_s;
+      context.seed = config.seed;
+      context.trial = config.trial;
+      context.avoidance = config.avoidance;
+      agent->Reset(context);
+      agents.push_back(agent.get());
+      owned.push_back(std::move(agent));
+    }
+    columns = CommonColumns();
+    algorithm_columns = algorithm->MetricColumns();
+    columns.insert(columns.end(), algorithm_columns.begin(), algorithm_columns.end());
+    frames.Capture(world.snapshot(), *algorithm);
   }
 
-  RunResult result;
-  result.columns = CommonColumns();
-  const std::vector<std::string> algorithm_columns = algorithm->MetricColumns();
-  result.columns.insert(result.columns.end(), algorithm_columns.begin(), algorithm_columns.end());
+  static std::unique_ptr<controllers::Algorithm> MakeAlgorithm(
+      const Scenario& s, const controllers::AlgorithmInfo* info) {
+    if (info == nullptr) throw std::runtime_error("unknown algorithm " + s.algorithm.name);
+    std::unique_ptr<controllers::Algorithm> made = info->make(s.algorithm.params, RunContextOf(s));
+    if (!made) throw std::runtime_error("algorithm " + info->name + " made nothing");
+    return made;
+  }
 
-  Frames frames(scenario, options);
-  frames.Capture(world.snapshot(), *algorithm);
+  /// The round's metrics row, when the tick ended a round.
+  void RecordRound(const engine::Snapshot& snapshot) {
+    algorithm_row.clear();
+    algorithm->EndRound(snapshot, agents, algorithm_row);
+    const double progress = algorithm->Progress();
+    if (!std::isnan(progress) &&
+        (std::isnan(best_progress) ||
+         progress > best_progress + 1e-9 * std::max(1.0, std::abs(best_progress)))) {
+      best_progress = progress;
+      best_progress_at_s = snapshot.time_s;
+    }
+    if (algorithm_row.size() != algorithm_columns.size()) {
+      throw std::logic_error("algorithm " + info->name + " filled " +
+                             std::to_string(algorithm_row.size()) + " metric values for " +
+                             std::to_string(algorithm_columns.size()) + " columns");
+    }
+    if (!algorithm->RowDue()) return;
+    double path_length_m = 0.0;
+    for (const auto& v : snapshot.vehicles) path_length_m += v.path_length_m;
+    std::vector<double> row = {static_cast<double>(world.rounds_completed()), snapshot.time_s,
+                               static_cast<double>(world.live_count()), path_length_m,
+                               static_cast<double>(snapshot.collisions)};
+    row.insert(row.end(), algorithm_row.begin(), algorithm_row.end());
+    rows.push_back(std::move(row));
+  }
+
+  /// Why the run stops after this tick, or "" to go on.
+  std::string StopReason() const {
+    if (algorithm->Finished()) return "finished";
+    if (world.all_done()) return "all_done";
+    if (world.live_count() == 0) return "no_live_vehicles";
+    if (world.live_count() < algorithm->MinLiveVehicles()) return "too_few_live_vehicles";
+    if (world.rounds_completed() >= scenario.stop.max_rounds) return "max_rounds";
+    if (world.tick() >= max_ticks) return "max_seconds";
+    if (scenario.stop.no_progress_s > 0.0 && !std::isnan(best_progress) &&
+        world.time_s() - best_progress_at_s >= scenario.stop.no_progress_s) {
+      return "no_progress";
+    }
+    if (options.interrupt != nullptr && options.interrupt->load(std::memory_order_relaxed)) {
+      return "interrupted";
+    }
+    return {};
+  }
 
   // tick until the algorithm finishes, every agent is done, or a limit is hit
-  const uint64_t max_ticks = TicksIn(scenario.stop.max_seconds, config.dt_s);
-  std::vector<double> algorithm_row;
-  Clock::time_point last_progress = wall_start;
-  // the best progress seen and when: a run that has not improved on it for no_progress_s is
-  // hopeless (a livelock, a network cut in two, a loss rate the rule cannot work through)
-  double best_progress = std::numeric_limits<double>::quiet_NaN();
-  double best_progress_at_s = 0.0;
-  while (true) {
+  bool Tick() {
+    if (!stop_reason.empty()) return true;
     world.Tick(agents);
     const engine::Snapshot& snapshot = world.snapshot();
     algorithm->EndTick(snapshot, agents);
-
-    if (world.round_ended()) {
-      algorithm_row.clear();
-      algorithm->EndRound(snapshot, agents, algorithm_row);
-      const double progress = algorithm->Progress();
-      if (!std::isnan(progress) &&
-          (std::isnan(best_progress) ||
-           progress > best_progress + 1e-9 * std::max(1.0, std::abs(best_progress)))) {
-        best_progress = progress;
-        best_progress_at_s = snapshot.time_s;
-      }
-      if (algorithm_row.size() != algorithm_columns.size()) {
-        throw std::logic_error("algorithm " + info->name + " filled " +
-                               std::to_string(algorithm_row.size()) + " metric values for " +
-                               std::to_string(algorithm_columns.size()) + " columns");
-      }
-      if (algorithm->RowDue()) {
-        double path_length_m = 0.0;
-        for (const auto& v : snapshot.vehicles) path_length_m += v.path_length_m;
-        std::vector<double> row = {static_cast<double>(world.rounds_completed()), snapshot.time_s,
-                                   static_cast<double>(world.live_count()), path_length_m,
-                                   static_cast<double>(snapshot.collisions)};
-        row.insert(row.end(), algorithm_row.begin(), algorithm_row.end());
-        result.rows.push_back(std::move(row));
-      }
-    }
+    if (world.round_ended()) RecordRound(snapshot);
     if (frames.active() &&
         frames.Due(world.tick(), world.round_ended(), world.rounds_completed())) {
       frames.Capture(snapshot, *algorithm);
     }
-
-    if (algorithm->Finished()) {
-      result.stop_reason = "finished";
-    } else if (world.all_done()) {
-      result.stop_reason = "all_done";
-    } else if (world.live_count() == 0) {
-      result.stop_reason = "no_live_vehicles";
-    } else if (world.live_count() < algorithm->MinLiveVehicles()) {
-      result.stop_reason = "too_few_live_vehicles";
-    } else if (world.rounds_completed() >= scenario.stop.max_rounds) {
-      result.stop_reason = "max_rounds";
-    } else if (world.tick() >= max_ticks) {
-      result.stop_reason = "max_seconds";
-    } else if (scenario.stop.no_progress_s > 0.0 && !std::isnan(best_progress) &&
-               world.time_s() - best_progress_at_s >= scenario.stop.no_progress_s) {
-      result.stop_reason = "no_progress";
-    } else if (options.interrupt != nullptr && options.interrupt->load(std::memory_order_relaxed)) {
-      result.stop_reason = "interrupted";
-    }
-    if (!result.stop_reason.empty()) break;
-
+    stop_reason = StopReason();
+    if (!stop_reason.empty()) return true;
     if (options.progress && SecondsSince(last_progress) >= options.progress_interval_s) {
       last_progress = Clock::now();
       options.progress({world.rounds_completed(), world.time_s(), SecondsSince(wall_start)});
     }
+    return false;
   }
 
-  // the final state always makes the last frame
-  if (frames.active() && frames.last_tick() != world.tick()) {
-    frames.Capture(world.snapshot(), *algorithm);
+  RunResult Finish() {
+    if (finished) throw std::logic_error("ScenarioRun::Finish called twice");
+    finished = true;
+    if (stop_reason.empty()) stop_reason = "stopped";
+    RunResult result;
+    result.columns = columns;
+    result.rows = std::move(rows);
+    result.stop_reason = stop_reason;
+    // the final state always makes the last frame
+    if (frames.active() && frames.last_tick() != world.tick()) {
+      frames.Capture(world.snapshot(), *algorithm);
+    }
+    result.frames_written = frames.Finish(result.video_message);
+
+    const engine::WorldConfig& config = scenario.world;
+    const engine::Snapshot& end = world.snapshot();
+    double path_length_m = 0.0;
+    for (const auto& v : end.vehicles) path_length_m += v.path_length_m;
+    result.success = algorithm->Success();
+    result.rounds = world.rounds_completed();
+    result.sim_time_s = world.time_s();
+    result.wall_time_s = SecondsSince(wall_start);
+    result.state_hash = world.StateHash();
+
+    // no two vehicles ever within proximity range: the range less two radii bounds the gap
+    const double no_pair_m =
+        (config.sensing.proximity_range_m > 0.0
+             ? config.sensing.proximity_range_m
+             : engine::DefaultProximityRange(config.profile,
+                                             config.avoidance.separation_margin_m)) -
+        2.0 * config.profile.radius_m;
+    // summary.json: the common keys of DESIGN.md, then the algorithm's
+    result.summary = {
+        {"scenario", scenario.name},
+        {"seed", static_cast<int64_t>(config.seed)},
+        {"trial", static_cast<int64_t>(config.trial)},
+        {"version", std::string(SWARM3D_VERSION)},
+        {"success", result.success},
+        {"rounds", static_cast<int64_t>(result.rounds)},
+        {"sim_time_s", result.sim_time_s},
+        {"wall_time_s", result.wall_time_s},
+        {"path_length_m", path_length_m},
+        {"collisions", static_cast<int64_t>(end.collisions)},
+        {"wall_contacts", static_cast<int64_t>(end.wall_contacts)},
+        {"min_separation_m",
+         std::isfinite(end.min_separation_m) ? end.min_separation_m : no_pair_m},
+        {"round_timeouts", static_cast<int64_t>(end.round_timeouts)},
+        {"stop_reason", result.stop_reason},
+    };
+    for (auto& entry : algorithm->Summarize()) result.summary.push_back(std::move(entry));
+    result.headline = algorithm->HeadlineMetric();
+    return result;
   }
-  result.frames_written = frames.Finish(result.video_message);
 
-  const engine::Snapshot& end = world.snapshot();
-  double path_length_m = 0.0;
-  for (const auto& v : end.vehicles) path_length_m += v.path_length_m;
-  result.success = algorithm->Success();
-  result.rounds = world.rounds_completed();
-  result.sim_time_s = world.time_s();
-  result.wall_time_s = SecondsSince(wall_start);
-  result.state_hash = world.StateHash();
+  const Scenario scenario;  // a copy: the run outlives the caller's scenario (Python)
+  RunOptions options;
+  Clock::time_point wall_start;
+  const controllers::AlgorithmInfo* info;
+  std::unique_ptr<controllers::Algorithm> algorithm;
+  engine::World world;
+  std::vector<std::unique_ptr<controllers::Agent>> owned;
+  std::vector<controllers::Agent*> agents;
+  run_detail::Frames frames;
+  uint64_t max_ticks;
+  std::vector<std::string> columns;
+  std::vector<std::string> algorithm_columns;
+  std::vector<std::vector<double>> rows;
+  std::vector<double> algorithm_row;
+  Clock::time_point last_progress;
+  // the best progress seen and when: a run that has not improved on it for no_progress_s is
+  // hopeless (a livelock, a network cut in two, a loss rate the rule cannot work through)
+  double best_progress = std::numeric_limits<double>::quiet_NaN();
+  double best_progress_at_s = 0.0;
+  std::string stop_reason;
+  bool finished = false;
+};
 
-  // no two vehicles ever within proximity range: the range less two radii bounds the gap
-  const double no_pair_m =
-      (config.sensing.proximity_range_m > 0.0
-           ? config.sensing.proximity_range_m
-           : engine::DefaultProximityRange(config.profile, config.avoidance.separation_margin_m)) -
-      2.0 * config.profile.radius_m;
-  // summary.json: the common keys of DESIGN.md, then the algorithm's
-  result.summary = {
-      {"scenario", scenario.name},
-      {"seed", static_cast<int64_t>(config.seed)},
-      {"trial", static_cast<int64_t>(config.trial)},
-      {"version", std::string(SWARM3D_VERSION)},
-      {"success", result.success},
-      {"rounds", static_cast<int64_t>(result.rounds)},
-      {"sim_time_s", result.sim_time_s},
-      {"wall_time_s", result.wall_time_s},
-      {"path_length_m", path_length_m},
-      {"collisions", static_cast<int64_t>(end.collisions)},
-      {"wall_contacts", static_cast<int64_t>(end.wall_contacts)},
-      {"min_separation_m", std::isfinite(end.min_separation_m) ? end.min_separation_m : no_pair_m},
-      {"round_timeouts", static_cast<int64_t>(end.round_timeouts)},
-      {"stop_reason", result.stop_reason},
-  };
-  for (auto& entry : algorithm->Summarize()) result.summary.push_back(std::move(entry));
-  result.headline = algorithm->HeadlineMetric();
-  return result;
+ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options,
+                         const AgentOverride& agents)
+    : impl_(std::make_unique<Impl>(scenario, options, agents)) {}
+ScenarioRun::~ScenarioRun() = default;
+bool ScenarioRun::Tick() { return impl_->Tick(); }
+bool ScenarioRun::stopped() const { return !impl_->stop_reason.empty(); }
+const std::string& ScenarioRun::stop_reason() const { return impl_->stop_reason; }
+const engine::World& ScenarioRun::world() const { return impl_->world; }
+const controllers::Algorithm& ScenarioRun::algorithm() const { return *impl_->algorithm; }
+const std::vector<std::string>& ScenarioRun::columns() const { return impl_->columns; }
+const std::vector<std::vector<double>>& ScenarioRun::rows() const { return impl_->rows; }
+RunResult ScenarioRun::Finish() { return impl_->Finish(); }
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
+  ScenarioRun run(scenario, options);
+  while (!run.Tick()) {
+  }
+  return run.Finish();
 }
 
 }  // namespace swarm3d::scenarios

@@ -6,11 +6,16 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "controllers/algorithm.h"
 #include "scenarios/scenario.h"
+
+namespace swarm3d::engine {
+class World;
+}
 
 namespace swarm3d::scenarios {
 
@@ -44,7 +49,7 @@ struct RunResult {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   /// finished | all_done | no_live_vehicles | too_few_live_vehicles | max_rounds | max_seconds |
-  /// no_progress | interrupted
+  /// no_progress | interrupted | stopped (ScenarioRun::Finish before the stop rule)
   std::string stop_reason;
   uint64_t state_hash = 0;  ///< World::StateHash() at the end
   int frames_written = 0;
@@ -60,6 +65,43 @@ const std::vector<std::string>& CommonColumns();
 const controllers::Summary& CommonSummaryPrototype();
 /// What the scenario's algorithm is told about its run (the loader builds it the same way).
 controllers::RunContext RunContextOf(const Scenario& scenario);
+
+/// Makes the agent that drives vehicle id in place of the algorithm's own, or nullptr to keep
+/// the algorithm's (a Python controller, a test double). The run calls Reset on it.
+using AgentOverride = std::function<std::unique_ptr<controllers::Agent>(engine::VehicleId id)>;
+
+/// A run in progress, tick by tick: RunScenario drives one to its stop rule; a caller that steps
+/// the world itself (the Python module) holds one. Not copyable; one thread at a time.
+class ScenarioRun {
+ public:
+  /// Builds the algorithm, the World and one agent per vehicle (override first), and captures
+  /// the first frame when frames are on. Throws like RunScenario.
+  explicit ScenarioRun(const Scenario& scenario, const RunOptions& options = {},
+                       const AgentOverride& agents = {});
+  ~ScenarioRun();
+  ScenarioRun(const ScenarioRun&) = delete;
+  ScenarioRun& operator=(const ScenarioRun&) = delete;
+
+  /// One tick and what follows it: the round's metrics row, a frame when due, the stop rule.
+  /// Returns true once the run has stopped (then stop_reason() is set and Tick does nothing).
+  bool Tick();
+  bool stopped() const;
+  /// "" while running; else as RunResult::stop_reason.
+  const std::string& stop_reason() const;
+  const engine::World& world() const;
+  const controllers::Algorithm& algorithm() const;
+  /// The metrics.csv header and the rows recorded so far.
+  const std::vector<std::string>& columns() const;
+  const std::vector<std::vector<double>>& rows() const;
+
+  /// Ends the run where it is (stop_reason "stopped" when its stop rule was not met): the last
+  /// frame, the video, the summary. Call once; the run is over afterwards.
+  RunResult Finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Runs the scenario to its stop rule. Throws std::runtime_error (or ParamError) on failure.
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});

@@ -62,6 +62,7 @@ swarm3d_add_test(coverage_test SOURCES controllers/coverage_test.cpp
 swarm3d_add_test(formation_scenarios_test SOURCES scenarios/formation_scenarios_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(search_scenarios_test SOURCES scenarios/search_scenarios_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(runner_test SOURCES scenarios/runner_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(scenario_run_test SOURCES scenarios/scenario_run_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(cmd_run_test SOURCES scenarios/cmd_run_test.cpp LIBS swarm3d::scenarios)
 target_compile_definitions(cmd_run_test PRIVATE SWARM3D_BINARY="$<TARGET_FILE:swarm3d>")
 add_dependencies(cmd_run_test swarm3d)
