@@ -16,6 +16,7 @@ add_library(swarm3d_scenarios STATIC
   plot.cpp
   cmd_check.cpp
   runner.cpp
+  run_folder.cpp
   cmd_run.cpp
   cmd_grids.cpp
   stats.cpp

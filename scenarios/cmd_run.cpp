@@ -19,7 +19,7 @@
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
 #include "scenarios/output_dir.h"
-#include "scenarios/plot.h"
+#include "scenarios/run_folder.h"
 #include "scenarios/runner.h"
 
 namespace swarm3d::scenarios {
@@ -252,30 +252,24 @@ int CmdRun(int argc, char** argv) {
 
   // the run writes into a fresh staging folder beside the output folder, swapped into place
   // once complete: the folder holds one whole run, the previous or this one, whatever happens
-  const std::filesystem::path dir =
-      !out_dir.empty() ? std::filesystem::path(out_dir)
-                       : (!scenario.output.dir.empty() ? std::filesystem::path(scenario.output.dir)
-                                                       : std::filesystem::path("out") / scenario.name);
+  const std::filesystem::path dir = RunFolderPath(scenario, out_dir);
   const InterruptGuard interrupts;
-  std::unique_ptr<StagedOutputDir> staged;
+  std::unique_ptr<RunFolder> folder;
   try {
-    staged = std::make_unique<StagedOutputDir>(dir);
+    folder = std::make_unique<RunFolder>(dir);
   } catch (const std::exception& e) {
     std::cerr << "swarm3d run: " << e.what() << '\n';
     return 1;
   }
-  const std::filesystem::path& stage = staged->staging();
 
   // run
   RunOptions options;
-  options.frames_dir = (stage / "frames").string();
-  options.video_path = (stage / "run.mp4").string();
   options.interrupt = &interrupts.flag();
   ProgressLine progress;
   if (!quiet) options.progress = [&progress](const RunProgress& p) { progress.Show(p); };
   RunResult result;
   try {
-    result = RunScenario(scenario, options);
+    result = RunScenario(scenario, folder->Options(options));
   } catch (const std::exception& e) {
     progress.End();
     std::cerr << "swarm3d run: " << scenario.name << " failed: " << e.what() << '\n';
@@ -286,16 +280,8 @@ int CmdRun(int argc, char** argv) {
 
   // outputs, then the folder swapped into place
   try {
-    if (scenario.output.metrics) {
-      WriteFileAtomic(stage / "metrics.csv", MetricsCsv(result.columns, result.rows));
-    }
-    WriteFileAtomic(stage / "summary.json", SummaryJson(result.summary));
-    // a plot that cannot be drawn is said, and the run's numbers are kept
-    if (scenario.render.plot) {
-      const std::string why = PlotRun(result, scenario.name, stage / "metrics.png");
-      if (!why.empty()) std::cerr << "swarm3d run: " << why << '\n';
-    }
-    staged->Commit();
+    const std::string why = folder->Commit(scenario, result);
+    if (!why.empty()) std::cerr << "swarm3d run: " << why << '\n';
   } catch (const std::exception& e) {
     std::cerr << "swarm3d run: " << e.what() << '\n';
     return 1;
