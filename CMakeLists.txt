@@ -16,6 +16,7 @@ option(SWARM3D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARM3D_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SWARM3D_BUILD_RENDER "Build the OSMesa renderer" ON)
 option(SWARM3D_MPI "Spread batch/tune/reproduce over MPI ranks when MPI is found" ON)
+option(SWARM3D_PYTHON "Build the swarm3d Python module when pybind11 and Python are found" ON)
 option(SWARM3D_LIBFUZZER "Build the loader's libFuzzer target (clang; tests/fuzz)" OFF)
 
 find_program(SWARM3D_CCACHE ccache)
@@ -31,6 +32,9 @@ target_compile_options(swarm3d_options INTERFACE -Wall -Wextra -Wpedantic -Wshad
 # nothing reads errno after a math call: without it GCC inlines sqrt and merges the repeated
 # sin/cos of one angle (the same results, bit for bit; a fifth of the crowded tick was sincos)
 target_compile_options(swarm3d_options INTERFACE -fno-math-errno)
+# position-independent code (for the Python module) without the interposition rule that would
+# stop GCC inlining and cloning the libraries' own exported functions
+target_compile_options(swarm3d_options INTERFACE -fno-semantic-interposition)
 target_include_directories(swarm3d_options INTERFACE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(swarm3d_options INTERFACE SWARM3D_VERSION="${PROJECT_VERSION}")
 if(SWARM3D_SANITIZE)
@@ -48,6 +52,9 @@ if(SWARM3D_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 add_subdirectory(scenarios)
+if(pybind11_FOUND)
+  add_subdirectory(python)
+endif()
 
 # `cmake --install`: the program, and find_package(swarm3d) with swarm3d_add_scenario_tests
 include(GNUInstallDirs)

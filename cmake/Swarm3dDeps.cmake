@@ -26,6 +26,28 @@ endif()
 if(SWARM3D_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
+# pybind11 and NumPy (Debian's pybind11-dev, python3-numpy) build the `swarm3d` Python module
+# (python/); without them there is no module and everything else builds as before
+if(SWARM3D_PYTHON)
+  # Debian's python3-numpy serves Debian's interpreter: a python3 found first on PATH (pyenv,
+  # conda) would build a module for an interpreter that has no NumPy
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.10 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    # the static libraries go into the module's shared object, so they are built
+    # position-independent (the program too: Debian's GCC makes PIE executables anyway)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "swarm3d: no pybind11 (Debian pybind11-dev) for ${Python_EXECUTABLE}: "
+                   "no Python module")
+  endif()
+endif()
 if(SWARM3D_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -144,3 +144,43 @@ if(SWARM3D_LIBFUZZER)
   target_link_libraries(swarm3d_libfuzzer PRIVATE swarm3d::scenarios swarm3d_options)
   target_link_options(swarm3d_libfuzzer PRIVATE -fsanitize=fuzzer)
 endif()
+
+# the Python module (python/): its unittest files, and the examples, with Debian's interpreter
+if(TARGET swarm3d_python)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy" RESULT_VARIABLE SWARM3D_NO_NUMPY
+                  OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(TARGET swarm3d_python AND SWARM3D_NO_NUMPY EQUAL 0)
+  set(SWARM3D_PYTHON_ENV
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python"
+    "SWARM3D_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "SWARM3D_BIN=$<TARGET_FILE:swarm3d>"
+    "PYTHONDONTWRITEBYTECODE=1")
+  if(SWARM3D_SANITIZE)
+    # the module is instrumented: the ASan runtime must be the first library Python loads, with
+    # libstdc++ beside it (ASan's __cxa_throw interceptor looks for it at start-up); the
+    # interpreter's own allocations that live to exit are not our leaks
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE SWARM3D_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE SWARM3D_LIBSTDCXX OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND SWARM3D_PYTHON_ENV "LD_PRELOAD=${SWARM3D_LIBASAN}:${SWARM3D_LIBSTDCXX}"
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  foreach(name load run world)
+    add_test(NAME python.${name}
+      COMMAND ${Python_EXECUTABLE} -m unittest -v test_${name})
+    set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${SWARM3D_PYTHON_ENV}"
+      LABELS python TIMEOUT 600)
+  endforeach()
+  # the examples run as a user runs them (quick settings; matplotlib and SciPy when installed)
+  foreach(example run_and_plot coverage_agent tune_formation)
+    add_test(NAME python.example_${example}
+      COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py --quick
+              --out ${CMAKE_CURRENT_BINARY_DIR}/python_${example})
+    set_tests_properties(python.example_${example} PROPERTIES ENVIRONMENT "${SWARM3D_PYTHON_ENV}"
+      LABELS python TIMEOUT 600 SKIP_RETURN_CODE 77)
+  endforeach()
+else()
+  add_test(NAME python.skipped COMMAND sh -c "echo 'the Python module is not built (pybind11-dev, python3-dev or python3-numpy missing): its tests are skipped'; exit 77")
+  set_tests_properties(python.skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS python)
+endif()
