@@ -6,8 +6,9 @@
 1. swarm3d.run on the coverage demo against the CLI (`swarm3d run --quiet`) on the same
    scenario and seed: median wall time of each (the CLI's includes writing its folder).
 2. A Python agent on 100 vehicles: wall time per tick of the rendezvous scenario driven by the
-   C++ rendezvous agents, by a Python consensus agent called every tick, and by the same agent
-   called at round starts only (every_tick = False), over the same number of ticks.
+   C++ rendezvous agents and by the same agent ported to Python (examples/python/
+   rendezvous_agent.py, which flies the same bits), called every tick and called at round starts
+   only (every_tick = False), over the same ticks.
 """
 
 import argparse
@@ -18,34 +19,16 @@ import sys
 import tempfile
 import time
 
-import numpy as np
-
 import swarm3d
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples",
+                                "python"))
+from rendezvous_agent import Rendezvous  # noqa: E402  (the C++ agent, ported line by line)
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 CLI = os.environ.get("SWARM3D_BIN", os.path.join(ROOT, "build", "release", "scenarios", "swarm3d"))
 COVERAGE = os.path.join(ROOT, "scenarios", "coverage_truncated_octahedron.yaml")
 RENDEZVOUS = os.path.join(ROOT, "scenarios", "rendezvous.yaml")
-
-
-class Consensus(swarm3d.Agent):
-    """The rendezvous agent's consensus (eq. cons1) in Python, flying to its estimate."""
-
-    def reset(self, context):
-        self.estimate = None
-
-    def step(self, o):
-        if self.estimate is None:
-            self.estimate = np.array(o.position)
-        if not o.round_start:
-            return swarm3d.Decision(goal=self.estimate)
-        heard = [data for _, data in o.inbox if data is not None]
-        self.estimate = (self.estimate + sum(heard)) / (1 + len(heard))
-        return swarm3d.Decision(goal=self.estimate, broadcast=self.estimate)
-
-
-class RoundConsensus(Consensus):
-    every_tick = False
 
 
 def median_wall(fn, repeats):
@@ -79,8 +62,8 @@ def main():
     rendezvous = swarm3d.load(RENDEZVOUS, set=sets, seed=1)
     rows = []
     for label, agents in (("C++ rendezvous agents", None),
-                          ("Python agent, every tick", lambda i: Consensus()),
-                          ("Python agent, round starts", lambda i: RoundConsensus())):
+                          ("Python agent, every tick", lambda i: Rendezvous(every_tick=True)),
+                          ("Python agent, round starts", lambda i: Rendezvous(every_tick=False))):
         def go():
             world = swarm3d.World(rendezvous, agents=agents)
             world.tick(args.ticks)

@@ -44,3 +44,8 @@ add_library(swarm3d::controllers ALIAS swarm3d_controllers)
 add_library(swarm3d_coverage STATIC coverage.cpp shape_formation.cpp)
 target_link_libraries(swarm3d_coverage PUBLIC swarm3d::grid_checks)
 add_library(swarm3d::coverage ALIAS swarm3d_coverage)
+if(SWARM3D_SANITIZE)
+  # collision avoidance is most of a crowded tick: optimized in the sanitizer build too (still
+  # instrumented), which shortens the scenario check that CI runs under the sanitizers
+  target_compile_options(swarm3d_controllers_base PRIVATE -O2)
+endif()

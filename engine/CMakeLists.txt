@@ -15,3 +15,8 @@ add_library(swarm3d_engine STATIC
 )
 target_link_libraries(swarm3d_engine PUBLIC swarm3d_core PRIVATE swarm3d::bullet)
 add_library(swarm3d::engine ALIAS swarm3d_engine)
+if(SWARM3D_SANITIZE)
+  # proximity sensing and the comm graph are the rest of a crowded tick: optimized (still
+  # instrumented) in the sanitizer build, as controllers_base is
+  target_compile_options(swarm3d_engine PRIVATE -O2)
+endif()

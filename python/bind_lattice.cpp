@@ -1,6 +1,7 @@
-// The four grids of thesis ch. 2 for controllers written in Python: vertices as integer index
-// triples, positions as arrays, the same exact nearest-vertex rule and neighbourhoods as the
-// C++ agents use (controllers/lattice.h).
+// The geometry C++ controllers share, for controllers written in Python: the four grids of
+// thesis ch. 2 (vertices as integer index triples, positions as arrays, the same exact
+// nearest-vertex rule and neighbourhoods; controllers/lattice.h) and the stations vehicles sent
+// to one point hold about it (controllers/stations.h).
 #include <pybind11/stl.h>
 
 #include <string>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "controllers/lattice.h"
+#include "controllers/stations.h"
 #include "python/convert.h"
 #include "python/module.h"
 
@@ -84,6 +86,26 @@ void BindLattice(py::module_& m) {
       .def_property_readonly("vertex_spacing_m", &Lattice::VertexSpacing)
       .def_property_readonly("volumetric_quotient", &Lattice::VolumetricQuotient)
       .def_property_readonly("required_comm_ratio", &Lattice::RequiredCommRatio);
+
+  m.def("assign_station",
+        [](uint32_t self_id, int32_t held, const std::vector<std::pair<uint32_t, int32_t>>& others) {
+          std::vector<controllers::StationClaim> claims;
+          for (const auto& [id, index] : others) claims.push_back({id, index});
+          return controllers::AssignStation(self_id, held, claims);
+        },
+        py::arg("self_id"), py::arg("held"), py::arg("others"),
+        "this vehicle's station among the holders of one point: others are the (id, station) "
+        "its neighbours last said they hold there (-1: none yet)");
+  m.def("station_point",
+        [](const py::object& base, int32_t index, double spacing_m, bool can_hover,
+           const py::object& lo, const py::object& hi) {
+          if (!(spacing_m > 0.0)) throw py::value_error("spacing_m: must be > 0");
+          return ToArray(controllers::StationPoint(ToVec3(base, "base"), index, spacing_m,
+                                                   can_hover, {ToVec3(lo, "min"), ToVec3(hi, "max")}));
+        },
+        py::arg("base"), py::arg("index"), py::arg("spacing_m"), py::arg("can_hover"),
+        py::arg("min"), py::arg("max"),
+        "where station `index` about the shared point base lies, inside the box [min, max]");
 }
 
 }  // namespace swarm3d::python

@@ -152,7 +152,7 @@ if(TARGET swarm3d_python)
 endif()
 if(TARGET swarm3d_python AND SWARM3D_NO_NUMPY EQUAL 0)
   set(SWARM3D_PYTHON_ENV
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python"
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python:${PROJECT_SOURCE_DIR}/examples/python"
     "SWARM3D_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "SWARM3D_BIN=$<TARGET_FILE:swarm3d>"
     "PYTHONDONTWRITEBYTECODE=1")
   if(SWARM3D_SANITIZE)
@@ -173,7 +173,7 @@ if(TARGET swarm3d_python AND SWARM3D_NO_NUMPY EQUAL 0)
       LABELS python TIMEOUT 600)
   endforeach()
   # the examples run as a user runs them (quick settings; matplotlib and SciPy when installed)
-  foreach(example run_and_plot coverage_agent tune_formation)
+  foreach(example run_and_plot coverage_agent tune_formation rendezvous_agent)
     add_test(NAME python.example_${example}
       COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py --quick
               --out ${CMAKE_CURRENT_BINARY_DIR}/python_${example})

@@ -27,12 +27,15 @@ from ._core import (  # noqa: F401  (the package's API)
     Result,
     Scenario,
     UsageError,
+    assign_station,
+    station_point,
 )
 
 __version__ = _core.__version__
 __all__ = [
     "Agent", "BatchResult", "Context", "Decision", "Lattice", "LoadError", "Observation",
-    "Result", "Scenario", "ScenarioWarning", "UsageError", "World", "batch", "load", "run",
+    "Result", "Scenario", "ScenarioWarning", "UsageError", "World", "assign_station", "batch",
+    "load", "run", "station_point",
 ]
 
 

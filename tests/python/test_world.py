@@ -5,6 +5,7 @@ import unittest
 import numpy as np
 
 import swarm3d
+from rendezvous_agent import Rendezvous
 from support import scenario_path
 
 RENDEZVOUS = scenario_path("rendezvous.yaml")
@@ -128,6 +129,21 @@ class PythonAgentTest(unittest.TestCase):
         # messages came from neighbours only: everyone heard someone, no one itself
         self.assertTrue(all(max(a.heard) >= 1 for a in agents))
         self.assertTrue(all(max(a.heard) <= 7 for a in agents))
+
+    def test_a_python_port_of_the_cpp_agent_flies_the_same_bits(self):
+        # the same controller in Python, through the same guidance and avoidance, gives the C++
+        # run's state hash: the binding adds nothing to what an agent sees or does
+        # (compared at the tick the C++ run meets: the algorithm judges the C++ agents'
+        # estimates only, so it lets the Python run fly on)
+        scenario = small(count=8, **{"stop.max_seconds": 40})
+        cpp = swarm3d.World(scenario)
+        cpp.run()
+        self.assertEqual(cpp.stop_reason, "finished")
+        for every_tick in (True, False):
+            world = swarm3d.World(scenario, agents=lambda i: Rendezvous(every_tick))
+            world.tick(cpp.ticks)
+            self.assertEqual(world.ticks, cpp.ticks)
+            self.assertEqual(world.state_hash, cpp.state_hash, f"every_tick={every_tick}")
 
     def test_mixed_with_cpp_agents(self):
         scenario = small(count=6, **{"stop.max_seconds": 20})
