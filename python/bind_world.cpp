@@ -119,8 +119,11 @@ class PythonAgent final : public engine::Agent {
       const py::object r = step_(PyObservation(observation));
       if (r.is_none()) {
         last_ = PyDecision{};
-      } else {
+      } else if (py::isinstance<PyDecision>(r)) {
         last_ = r.cast<PyDecision>();
+      } else {
+        throw py::type_error("step() returned " + py::repr(r).cast<std::string>() +
+                             "; an agent returns a swarm3d.Decision or None");
       }
       engine::Decision d = Apply(observation, *last_);
       if (!last_->broadcast.is_none()) {

@@ -34,8 +34,8 @@ from ._core import (  # noqa: F401  (the package's API)
 __version__ = _core.__version__
 __all__ = [
     "Agent", "BatchResult", "Context", "Decision", "Lattice", "LoadError", "Observation",
-    "Result", "Scenario", "ScenarioWarning", "UsageError", "World", "assign_station", "batch",
-    "load", "run", "station_point",
+    "Result", "Scenario", "ScenarioWarning", "Snapshot", "UsageError", "World",
+    "assign_station", "batch", "load", "run", "station_point",
 ]
 
 
@@ -149,6 +149,20 @@ class Agent:
         raise NotImplementedError("an Agent must define step(observation)")
 
 
+class Snapshot(dict):
+    """The world after a tick, as read-only NumPy arrays (copies: later ticks do not change
+    them), by key or attribute: time_s, tick, round, region (min, max), positions (n, 3),
+    headings (n, 3, unit centrelines), yaw, pitch, speeds, path_lengths, alive (n,), links
+    (k, 2 vehicle ids), target_positions (t, 3), targets_found (t,), collisions, wall_contacts,
+    min_separation_m."""
+
+    def __getattr__(self, key):
+        try:
+            return self[key]
+        except KeyError:
+            raise AttributeError(key) from None
+
+
 class World(_core.World):
     """A scenario's world stepped from Python.
 
@@ -159,6 +173,10 @@ class World(_core.World):
 
     def __init__(self, scenario, agents=None):
         super().__init__(scenario, agents)
+
+    def snapshot(self):
+        """The world now, as a :class:`Snapshot`."""
+        return Snapshot(super().snapshot())
 
     def __iter__(self):
         """Rounds: yields the snapshot after each round until the run stops."""

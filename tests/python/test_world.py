@@ -71,6 +71,9 @@ class WorldTest(unittest.TestCase):
         world.tick(20)
         s = world.snapshot()
         self.assertEqual(s["tick"], 20)
+        self.assertIs(s.positions, s["positions"])
+        with self.assertRaises(AttributeError):
+            s.no_such_key
         self.assertEqual(s["positions"].shape, (5, 3))
         self.assertEqual(s["headings"].shape, (5, 3))
         np.testing.assert_allclose(np.linalg.norm(s["headings"], axis=1), 1.0)
@@ -174,6 +177,16 @@ class PythonAgentTest(unittest.TestCase):
         with self.assertRaises(RuntimeError) as caught:
             world.tick()
         self.assertIn("broken", str(caught.exception))
+
+    def test_a_step_that_returns_something_else_is_a_type_error(self):
+        class Wrong(swarm3d.Agent):
+            def step(self, observation):
+                return (1.0, 2.0, 3.0)
+
+        world = swarm3d.World(small(count=2), agents=[Wrong(), None])
+        with self.assertRaises(TypeError) as caught:
+            world.tick()
+        self.assertIn("swarm3d.Decision", str(caught.exception))
 
     def test_the_observation_is_local(self):
         seen = []
