@@ -20,6 +20,10 @@
 
 namespace swarm3d::controllers {
 
+/// How far from a wall a vehicle holds a vertex that lies beyond it (the agents hold, and the
+/// judge measures, the same clamped point), m.
+inline constexpr double kCoverageWallClearance_m = 0.5;
+
 /// How spreading agents enter vacant vertices.
 enum class SpreadRule {
   kExclusive,  ///< a vertex takes at most one newcomer per round (claims with random tickets)
