@@ -12,8 +12,9 @@ add_library(swarm3d_engine STATIC
   vehicle.cpp
   vehicle_profile.cpp
   world.cpp
+  worker_pool.cpp
 )
-target_link_libraries(swarm3d_engine PUBLIC swarm3d_core PRIVATE swarm3d::bullet)
+target_link_libraries(swarm3d_engine PUBLIC swarm3d_core Threads::Threads PRIVATE swarm3d::bullet)
 add_library(swarm3d::engine ALIAS swarm3d_engine)
 if(SWARM3D_SANITIZE)
   # proximity sensing and the comm graph are the rest of a crowded tick: optimized (still

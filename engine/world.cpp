@@ -18,6 +18,7 @@
 #include "engine/rng.h"
 #include "engine/targets.h"
 #include "engine/vehicle.h"
+#include "engine/worker_pool.h"
 
 namespace swarm3d::engine {
 
@@ -56,7 +57,7 @@ void Validate(const WorldConfig& c) {
 }  // namespace
 
 struct World::Impl {
-  Impl(const WorldConfig& config, const RoundRule& rules);
+  Impl(const WorldConfig& config, const RoundRule& rules, unsigned threads);
   ~Impl();
 
   // the stages of a tick, in order
@@ -134,9 +135,12 @@ struct World::Impl {
 
   Rng failures_rng;
   uint32_t random_failures = 0;
+
+  // the threads the per-vehicle stages run on (agents decide independently of each other)
+  WorkerPool workers;
 };
 
-World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules)
+World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned threads)
     : config((Validate(config_in), config_in)),
       clock(config.dt_s, rules),
       region(config.region,
@@ -151,7 +155,8 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules)
                 config.sensing.proximity_noise_m,
                 std::max(1.0, 4.0 * config.profile.v_max_m_s * config.dt_s), config.seed,
                 config.trial),
-      failures_rng(config.seed, config.trial, StreamKind::kFailures, 0) {
+      failures_rng(config.seed, config.trial, StreamKind::kFailures, 0),
+      workers(threads) {
   dynamics.setGravity(btVector3(0, 0, 0));
 
   // six static box walls just outside the region
@@ -299,17 +304,22 @@ void World::Impl::Communicate() {
 
 void World::Impl::Decide(std::span<Agent* const> agents) {
   const bool round_start = clock.round_start();
-  bool every_done = live > 0;
   for (uint32_t i = 0; i < alive.size(); ++i) {
-    if (!alive[i]) continue;
-    if (agents[i] == nullptr) throw std::invalid_argument("World::Tick: vehicle without an agent");
+    if (alive[i] && agents[i] == nullptr) {
+      throw std::invalid_argument("World::Tick: vehicle without an agent");
+    }
+  }
+  // each agent reads its own observation and writes its own slots: any thread count, same bits
+  workers.For(alive.size(), [&](size_t i) {
+    if (!alive[i]) return;
     Decision d = agents[i]->Step(observations[i]);
     commands[i] = d.command;
     at_goal[i] = d.at_goal ? 1 : 0;
     done[i] = d.done ? 1 : 0;
-    every_done = every_done && d.done;
     if (round_start) broadcasts[i] = std::move(d.broadcast);
-  }
+  });
+  bool every_done = live > 0;
+  for (uint32_t i = 0; i < alive.size(); ++i) every_done = every_done && (!alive[i] || done[i]);
   all_done = every_done;
 }
 
@@ -471,8 +481,8 @@ void World::Impl::Record() {
   snapshot.targets.assign(targets.states().begin(), targets.states().end());
 }
 
-World::World(const WorldConfig& config, const RoundRule& rounds)
-    : impl_(std::make_unique<Impl>(config, rounds)) {}
+World::World(const WorldConfig& config, const RoundRule& rounds, unsigned threads)
+    : impl_(std::make_unique<Impl>(config, rounds, threads)) {}
 
 World::~World() = default;
 

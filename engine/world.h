@@ -15,8 +15,10 @@ namespace swarm3d::engine {
 
 class World {
  public:
-  /// Builds the Bullet world, walls, vehicles (placed from config) and targets.
-  World(const WorldConfig& config, const RoundRule& rounds);
+  /// Builds the Bullet world, walls, vehicles (placed from config) and targets. The agents'
+  /// decisions run on `threads` threads (the calling one included); results are the same for
+  /// any count. Agents that must run on the calling thread (Python's) need threads = 1.
+  World(const WorldConfig& config, const RoundRule& rounds, unsigned threads = 1);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;

@@ -86,7 +86,7 @@ PyScenario Load(const std::string& path, const std::vector<std::string>& sets) {
 
 /// Runs a scenario. With out, or frames, the run writes the folder `swarm3d run` writes;
 /// otherwise nothing is written.
-PyRunResult Run(const PyScenario& s, const std::string& out, bool frames) {
+PyRunResult Run(const PyScenario& s, const std::string& out, bool frames, unsigned threads) {
   // frames are asked for the way the CLI asks (--frames is render.enabled=true)
   PyScenario with_frames;
   const PyScenario* run = &s;
@@ -100,6 +100,7 @@ PyRunResult Run(const PyScenario& s, const std::string& out, bool frames) {
   SignalWatch watch;
   scenarios::RunOptions options;
   options.allow_frames = frames;
+  options.threads = threads;
   options.interrupt = watch.flag();
   options.progress = [&watch](const scenarios::RunProgress&) { watch.Poll(); };
   options.progress_interval_s = 0.2;
@@ -225,16 +226,18 @@ PyBatchResult Convert(const scenarios::BatchResult& b) {
   return p;
 }
 
-PyBatchResult Batch(const PyScenario& s, uint64_t trials, unsigned jobs,
+PyBatchResult Batch(const PyScenario& s, uint64_t trials, unsigned jobs, unsigned threads,
                     const std::vector<std::string>& vary) {
   if (trials == 0) throw py::value_error("trials: must be >= 1 (got 0)");
   if (jobs == 0) throw py::value_error("jobs: must be >= 1 (got 0)");
+  if (threads == 0) throw py::value_error("threads: must be >= 1 (got 0)");
   scenarios::BatchSpec spec;
   spec.path = s.path;
   spec.sets = s.sets;
   spec.variants = scenarios::ExpandVariants(vary);
   spec.trials = trials;
   spec.jobs = jobs;
+  spec.threads = threads;
   SignalWatch watch;
   spec.interrupt = watch.flag();
   spec.progress = [&watch](size_t, size_t, double) { watch.Poll(); };
@@ -329,9 +332,9 @@ void BindRun(py::module_& m) {
       .def_readonly("table", &PyBatchResult::table);
 
   m.def("_load", &Load, py::arg("path"), py::arg("sets"));
-  m.def("_run", &Run, py::arg("scenario"), py::arg("out"), py::arg("frames"));
+  m.def("_run", &Run, py::arg("scenario"), py::arg("out"), py::arg("frames"), py::arg("threads"));
   m.def("_batch", &Batch, py::arg("scenario"), py::arg("trials"), py::arg("jobs"),
-        py::arg("vary"));
+        py::arg("threads"), py::arg("vary"));
 }
 
 py::object ResultObject(const scenarios::RunResult& result) { return py::cast(Convert(result)); }

@@ -193,9 +193,10 @@ TrialRecord RunBatchTrial(const std::vector<Scenario>& variants, uint64_t trials
   return record;
 }
 
-RunOptions BatchRunOptions(const std::atomic<bool>* interrupt) {
+RunOptions BatchRunOptions(const std::atomic<bool>* interrupt, unsigned threads) {
   RunOptions options = NoFrames();
   options.interrupt = interrupt;
+  options.threads = threads;
   return options;
 }
 
@@ -233,7 +234,7 @@ BatchResult RunBatch(const BatchSpec& spec) {
   const auto interrupted = [&] {
     return spec.interrupt != nullptr && spec.interrupt->load(std::memory_order_relaxed);
   };
-  const RunOptions options = BatchRunOptions(spec.interrupt);
+  const RunOptions options = BatchRunOptions(spec.interrupt, spec.threads);
   const auto run_trial = [&](size_t job) {
     if (finished[job].load() || interrupted()) return;
     TrialRecord record = RunBatchTrial(scenarios, spec.trials, job, options, spec.run);

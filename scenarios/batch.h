@@ -42,6 +42,7 @@ struct BatchSpec {
   std::vector<Variant> variants;  ///< at least one
   uint64_t trials = 10;
   unsigned jobs = 1;
+  unsigned threads = 1;  ///< per trial (RunOptions::threads); results are the same for any count
   /// Called from the calling thread about twice a second with trials done / total (may be empty).
   std::function<void(size_t done, size_t total, double elapsed_s)> progress;
   /// Runs one trial; RunScenario without frames unless replaced (tests inject failures here).
@@ -86,8 +87,8 @@ std::vector<Scenario> LoadBatchVariants(const std::string& path,
 TrialRecord RunBatchTrial(const std::vector<Scenario>& variants, uint64_t trials, size_t job,
                           const RunOptions& options,
                           const std::function<RunResult(const Scenario&)>& run);
-/// How a batch runs its trials: no frames, stopped by `interrupt` (may be null).
-RunOptions BatchRunOptions(const std::atomic<bool>* interrupt);
+/// How a batch runs its trials: no frames, stopped by `interrupt` (may be null), on `threads`.
+RunOptions BatchRunOptions(const std::atomic<bool>* interrupt, unsigned threads = 1);
 
 struct MetricStats {
   std::string metric;

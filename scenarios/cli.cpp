@@ -136,6 +136,14 @@ unsigned ParseJobs(std::string_view text) {
   return static_cast<unsigned>(jobs);
 }
 
+unsigned ParseThreads(std::string_view text) {
+  const uint64_t threads = ParseUint(text, "--threads");
+  if (threads == 0 || threads > 1024) {
+    throw UsageError("--threads: must be in 1..1024 (got " + std::string(text) + ")");
+  }
+  return static_cast<unsigned>(threads);
+}
+
 unsigned DefaultJobs() {
   // the machine's cores, shared among the ranks of an MPI job that run on it
   const unsigned ranks_here = static_cast<unsigned>(std::max(1, LocalRankCount()));

@@ -20,9 +20,10 @@ namespace {
 constexpr const char* kBatchUsage =
     "usage: swarm3d batch FILE --trials N [--jobs J] [--set key.path=value]...\n"
     "                     [--vary key.path=v1,v2,...]... [--out DIR] [--format table|json] [--quiet]\n"
-    "                     [--plot] [--resume] [--checkpoint SECONDS]\n"
+    "                     [--plot] [--resume] [--checkpoint SECONDS] [--threads T]\n"
     "Runs N seeded trials (trial t uses the scenario's seed with trial index t) of every variant,\n"
-    "J at a time (default: the number of cores); results are identical whatever J.\n"
+    "J at a time (default: the number of cores), each on T threads (default 1); results are\n"
+    "identical whatever J and T.\n"
     "Writes DIR/trials.csv and DIR/summary.json (default DIR out/<name>/batch/); --plot also\n"
     "DIR/trials.png, the distribution of the headline figure across trials (gnuplot).\n"
     "DIR/batch.json says what was asked and how far it got: every 30 s (--checkpoint) of a batch,\n"
@@ -71,6 +72,8 @@ int CmdBatch(int argc, char** argv) {
         have_trials = true;
       } else if (args.Value("--jobs", value)) {
         spec.jobs = ParseJobs(value);
+      } else if (args.Value("--threads", value)) {
+        spec.threads = ParseThreads(value);
       } else if (args.Value("--set", value)) {
         ParseSet(value);
         spec.sets.push_back(value);

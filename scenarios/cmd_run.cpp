@@ -2,6 +2,7 @@
 // `swarm3d algorithms` (every algorithm with its parameters, defaults and docs).
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,8 @@ constexpr char kRunHelp[] =
     "  --seed N           the scenario's seed\n"
     "  --set KEY=VALUE    change any scenario key before validation, e.g. --set comms.range=30\n"
     "                     (repeatable; VALUE is YAML: 3, fixed_wing, [100, 100, 50])\n"
+    "  --threads N        threads the agents decide on (default: the machine's cores);\n"
+    "                     the results are the same for any N\n"
     "  --quiet            no progress on stderr\n"
     "  --frames           also render PNG frames into DIR/frames/\n"
     "  --frames-every N   a frame every N rounds (implies --frames)\n"
@@ -188,6 +192,7 @@ int CmdRun(int argc, char** argv) {
   std::string out_dir;
   std::vector<std::string> sets;
   bool quiet = false;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   try {
     ArgReader args(argc, argv);
     while (!args.Done()) {
@@ -205,6 +210,8 @@ int CmdRun(int argc, char** argv) {
         sets.push_back(value);
       } else if (args.Flag("--quiet")) {
         quiet = true;
+      } else if (args.Value("--threads", value)) {
+        threads = ParseThreads(value);
       } else if (args.Flag("--frames")) {
         sets.push_back("render.enabled=true");
       } else if (args.Value("--frames-every", value)) {
@@ -264,6 +271,7 @@ int CmdRun(int argc, char** argv) {
 
   // run
   RunOptions options;
+  options.threads = threads;
   options.interrupt = &interrupts.flag();
   ProgressLine progress;
   if (!quiet) options.progress = [&progress](const RunProgress& p) { progress.Show(p); };

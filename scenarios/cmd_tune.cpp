@@ -17,10 +17,11 @@ constexpr const char* kTuneUsage =
     "usage: swarm3d tune FILE --param key.path=lo:hi[:steps]... --objective METRIC\n"
     "                    [--minimize|--maximize] [--trials N] [--method grid|nelder-mead|sbplx|cobyla]\n"
     "                    [--budget E] [--jobs J] [--set key.path=value]... [--out DIR]\n"
-    "                    [--format table|json] [--quiet]\n"
+    "                    [--format table|json] [--quiet] [--threads T]\n"
     "Scores each candidate by the mean of summary.json's METRIC over N seeded trials (the same\n"
     "trials for every candidate). grid sweeps steps points per parameter (default 5); the others\n"
     "are NLopt's derivative-free optimizers, started mid-range, stopped after E evaluations.\n"
+    "J trials at a time (default: the cores), each on T threads (default 1), same results.\n"
     "Writes DIR/candidates.csv (ranked) and DIR/best.yaml (default DIR out/<name>/tune/).\n";
 
 std::string CandidatesJson(const std::vector<TuneParam>& params, const TuneResult& result,
@@ -87,6 +88,8 @@ int CmdTune(int argc, char** argv) {
         spec.budget = static_cast<int>(budget);
       } else if (args.Value("--jobs", value)) {
         spec.jobs = ParseJobs(value);
+      } else if (args.Value("--threads", value)) {
+        spec.threads = ParseThreads(value);
       } else if (args.Value("--set", value)) {
         ParseSet(value);
         spec.sets.push_back(value);

@@ -147,7 +147,7 @@ struct ScenarioRun::Impl {
         wall_start(Clock::now()),
         info(controllers::FindAlgorithm(s.algorithm.name)),
         algorithm(MakeAlgorithm(s, info)),
-        world(s.world, algorithm->Rounds()),
+        world(s.world, algorithm->Rounds(), o.threads),
         frames(s, o),
         max_ticks(TicksIn(s.stop.max_seconds, s.world.dt_s)),
         last_progress(wall_start) {

@@ -34,6 +34,9 @@ struct RunOptions {
   /// Called about every progress_interval_s of wall time (may be empty).
   std::function<void(const RunProgress&)> progress;
   double progress_interval_s = 0.5;
+  /// Threads the agents' decisions run on (engine::World); the results are the same for any
+  /// count. 1 for agents that must stay on the calling thread.
+  unsigned threads = 1;
   /// When set and it becomes true (a SIGINT or SIGTERM handler), the run stops after the tick
   /// in progress with stop_reason "interrupted" and returns a complete result.
   const std::atomic<bool>* interrupt = nullptr;

@@ -39,6 +39,7 @@ struct Evaluator {
     batch.variants = {Variant{"", CandidateSets(spec.params, values)}};
     batch.trials = spec.trials;
     batch.jobs = spec.jobs;
+    batch.threads = spec.threads;
     const BatchResult result = RunBatch(batch);
     Candidate c;
     c.values = values;

@@ -35,6 +35,7 @@ struct TuneSpec {
   bool maximize = false;
   uint64_t trials = 5;  ///< per candidate, the same trial indices for every candidate
   unsigned jobs = 1;
+  unsigned threads = 1;  ///< per trial
   TuneMethod method = TuneMethod::kGrid;
   int budget = 30;  ///< candidate evaluations for the optimizers
   /// Called after each candidate (may be empty).

@@ -56,6 +56,7 @@ swarm3d_add_test(engine_comm_graph_test SOURCES engine/comm_graph_test.cpp LIBS 
 swarm3d_add_test(engine_vehicle_test SOURCES engine/vehicle_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_targets_test SOURCES engine/targets_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_world_test SOURCES engine/world_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_worker_pool_test SOURCES engine/worker_pool_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_bullet_abi_test SOURCES engine/bullet_abi_test.cpp LIBS swarm3d::bullet)
 swarm3d_add_test(coverage_test SOURCES controllers/coverage_test.cpp
   LIBS swarm3d::coverage swarm3d::scenarios)

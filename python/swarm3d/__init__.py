@@ -14,6 +14,7 @@ vehicles through the same guidance and collision avoidance.
 """
 
 import math as _math
+import os as _os
 import warnings as _warnings
 
 from . import _core
@@ -93,11 +94,12 @@ def load(path, set=None, seed=None, trial=None):  # noqa: A002  (the CLI's --set
     return scenario
 
 
-def _threads(threads):
-    if threads not in (None, 1):
-        raise ValueError(
-            "threads: a run uses one thread today (threaded ticks are not built yet); "
-            "use batch(..., jobs=N) to use every core")
+def _threads(threads, default):
+    if threads is None:
+        return default
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 1024:
+        raise ValueError(f"threads: must be an int in 1..1024 (got {threads!r})")
+    return threads
 
 
 def run(scenario, out=None, frames=False, threads=None):
@@ -106,15 +108,17 @@ def run(scenario, out=None, frames=False, threads=None):
     Without ``out`` or ``frames`` nothing is written. With ``out`` (or ``frames=True``, whose
     folder defaults to the CLI's ``out/<name>/``) the folder ``swarm3d run`` writes is written,
     as one unit: ``metrics.csv``, ``summary.json``, ``frames/`` and, when the scenario asks,
-    ``metrics.png`` and ``run.mp4``. The GIL is released while the run goes; Ctrl-C stops it.
+    ``metrics.png`` and ``run.mp4``. The agents decide on ``threads`` threads (default: the
+    machine's cores, as ``swarm3d run``); the results are the same for any count. The GIL is
+    released while the run goes; Ctrl-C stops it.
     """
-    _threads(threads)
-    return _core._run(scenario, "" if out is None else str(out), bool(frames))
+    threads = _threads(threads, _os.cpu_count() or 1)
+    return _core._run(scenario, "" if out is None else str(out), bool(frames), threads)
 
 
-def batch(scenario, trials=10, jobs=1, vary=None):
+def batch(scenario, trials=10, jobs=1, vary=None, threads=1):
     """Runs ``trials`` seeded trials (the scenario's trial + 0, 1, ...) of every variant on ``jobs``
-    threads; results never depend on ``jobs``.
+    threads (each trial on ``threads``); results never depend on ``jobs`` or ``threads``.
 
     ``vary`` is ``{"comms.range": [20, 60], "algorithm.grid": ["cube", "truncated_octahedron"]}``
     (the CLI's ``--vary``: the cartesian product, the first key varying slowest). Returns a
@@ -125,7 +129,7 @@ def batch(scenario, trials=10, jobs=1, vary=None):
         if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
             values = [values]
         specs.append(f"{key}=" + ",".join(_yaml(v) for v in values))
-    return _core._batch(scenario, int(trials), int(jobs), specs)
+    return _core._batch(scenario, int(trials), int(jobs), _threads(threads, 1), specs)
 
 
 class Agent:

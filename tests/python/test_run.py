@@ -103,9 +103,18 @@ class RunTest(unittest.TestCase):
         # intervals at its ends: a few per cent of the idle rate
         self.assertGreater(running, 0.25 * idle, f"{running:.0f}/s beside the run, {idle:.0f}/s idle")
 
-    def test_threads_other_than_one_are_refused_plainly(self):
+    def test_any_thread_count_gives_the_same_run(self):
+        # enough vehicles that the decisions are split among the threads
+        scenario = swarm3d.load(RENDEZVOUS, seed=6, set={"vehicles.count": 80,
+                                                         "stop.max_seconds": 10})
+        one = swarm3d.run(scenario, threads=1)
+        for threads in (2, 3):
+            other = swarm3d.run(scenario, threads=threads)
+            self.assertEqual(other.state_hash, one.state_hash, threads)
+            np.testing.assert_array_equal(other.metrics["max_to_centroid_m"],
+                                          one.metrics["max_to_centroid_m"])
         with self.assertRaises(ValueError) as caught:
-            swarm3d.run(swarm3d.load(RENDEZVOUS), threads=2)
+            swarm3d.run(scenario, threads=0)
         self.assertIn("threads", str(caught.exception))
 
 

@@ -55,6 +55,29 @@ TEST(ScenarioRun, SteppedByHandGivesRunScenariosResult) {
   EXPECT_EQ(run.world().StateHash(), hash);
 }
 
+TEST(ScenarioRun, AnyThreadCountGivesTheSameBits) {
+  // coverage (crowded, with avoidance) and a large rendezvous: decisions split among threads
+  const char* root = std::getenv("SWARM3D_SOURCE_DIR");
+  ASSERT_NE(root, nullptr);
+  Warnings warnings;
+  const std::vector<Scenario> scenarios = {
+      LoadScenarioFile(std::string(root) + "/scenarios/coverage_truncated_octahedron.yaml",
+                       {"region.size=[40, 40, 40]", "vehicles.count=40", "stop.max_rounds=30"},
+                       &warnings),
+      Rendezvous({"vehicles.count=90", "stop.max_seconds=8"})};
+  for (const Scenario& s : scenarios) {
+    RunOptions one;
+    const RunResult base = RunScenario(s, one);
+    for (unsigned threads : {2u, 3u}) {
+      RunOptions options;
+      options.threads = threads;
+      const RunResult r = RunScenario(s, options);
+      EXPECT_EQ(r.state_hash, base.state_hash) << s.name << " on " << threads << " threads";
+      EXPECT_EQ(r.rows, base.rows) << s.name << " on " << threads << " threads";
+    }
+  }
+}
+
 TEST(ScenarioRun, FinishedEarlyIsStopped) {
   ScenarioRun run(Rendezvous({"seed=2"}));
   for (int i = 0; i < 10; ++i) ASSERT_FALSE(run.Tick());

@@ -1,0 +1,35 @@
+// A fixed set of worker threads that runs the index range of a loop in parallel chunks: what
+// the World uses for the per-vehicle stages of a tick whose results do not depend on the order
+// they are computed in (each index writes only its own slots), so any thread count gives the
+// same bits.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+namespace swarm3d::engine {
+
+class WorkerPool {
+ public:
+  /// threads ≤ 1: no worker threads, For runs on the calling thread.
+  explicit WorkerPool(unsigned threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  /// Threads that run a For, the calling one included.
+  unsigned threads() const { return threads_; }
+
+  /// Calls body(i) for every i in [0, n), one contiguous chunk per thread (the calling thread
+  /// takes the first); returns when all are done. Loops shorter than min_parallel run on the
+  /// calling thread. If bodies throw, rethrows the exception of the lowest chunk that threw.
+  void For(size_t n, const std::function<void(size_t)>& body, size_t min_parallel = 32);
+
+ private:
+  struct Shared;
+  unsigned threads_;
+  std::unique_ptr<Shared> shared_;
+};
+
+}  // namespace swarm3d::engine

@@ -1,0 +1,72 @@
+#include "engine/worker_pool.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace swarm3d::engine {
+namespace {
+
+TEST(WorkerPool, EveryIndexRunsOnceWhateverTheThreadCount) {
+  for (unsigned threads : {1u, 2u, 3u, 8u}) {
+    WorkerPool pool(threads);
+    EXPECT_EQ(pool.threads(), threads);
+    for (size_t n : {0u, 1u, 31u, 32u, 33u, 1000u}) {
+      std::vector<std::atomic<int>> hits(n);
+      pool.For(n, [&](size_t i) { hits[i].fetch_add(1); });
+      for (size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), 1) << threads << " " << n << " " << i;
+    }
+  }
+}
+
+TEST(WorkerPool, LongLoopsUseTheWorkersShortOnesStayOnTheCaller) {
+  WorkerPool pool(2);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::mutex mutex;
+  std::set<std::thread::id> seen;
+  pool.For(10, [&](size_t) {
+    std::lock_guard<std::mutex> lock(mutex);
+    seen.insert(std::this_thread::get_id());
+  });
+  EXPECT_EQ(seen, std::set<std::thread::id>{caller});
+  seen.clear();
+  pool.For(1000, [&](size_t) {
+    std::lock_guard<std::mutex> lock(mutex);
+    seen.insert(std::this_thread::get_id());
+  });
+  EXPECT_EQ(seen.size(), 2u);
+  EXPECT_TRUE(seen.count(caller));
+}
+
+TEST(WorkerPool, ManyLoopsInARow) {
+  // one loop per tick, many ticks: no job is lost or run twice between the wake-ups
+  WorkerPool pool(3);
+  std::atomic<long> sum{0};
+  for (int k = 0; k < 2000; ++k) pool.For(64, [&](size_t i) { sum.fetch_add(static_cast<long>(i)); });
+  EXPECT_EQ(sum.load(), 2000L * (63 * 64 / 2));
+}
+
+TEST(WorkerPool, TheLowestChunksExceptionReachesTheCaller) {
+  WorkerPool pool(2);
+  try {
+    pool.For(100, [](size_t i) {
+      if (i == 10) throw std::runtime_error("first");
+      if (i == 90) throw std::runtime_error("second");
+    });
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "first");
+  }
+  // the pool still works after a throw
+  std::atomic<int> count{0};
+  pool.For(100, [&](size_t) { count.fetch_add(1); });
+  EXPECT_EQ(count.load(), 100);
+}
+
+}  // namespace
+}  // namespace swarm3d::engine
