@@ -110,6 +110,10 @@ TEST_F(CmdRunTest, BadSetAndBadUsageExitTwo) {
   EXPECT_EQ(Swarm3d("run missing.yaml", err), 2);
   EXPECT_EQ(err, "missing.yaml: no such file\n");
   EXPECT_EQ(Swarm3d("frobnicate", err), 2);
+  EXPECT_EQ(Swarm3d("run ok.yaml --threads 0", err), 2);
+  EXPECT_EQ(err, "swarm3d run: --threads: must be in 1..1024 (got 0)\n");
+  EXPECT_EQ(Swarm3d("batch ok.yaml --trials 2 --threads 5000", err), 2);
+  EXPECT_NE(err.find("--threads: must be in 1..1024 (got 5000)"), std::string::npos) << err;
   EXPECT_EQ(Entries(), 1);  // only ok.yaml
 }
 
