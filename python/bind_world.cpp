@@ -216,12 +216,12 @@ class PyWorld {
       }
     });
   }
-  /// Ticks to the stop rule, then Finish.
+  /// Ticks to the stop rule, then Finish. Between stretches of ticks it looks at Python's
+  /// signal handlers, so Ctrl-C stops a long run (KeyboardInterrupt; the World stays usable).
   py::object Run() {
-    Advance([&] {
-      while (!run_->Tick()) {
-      }
-    });
+    while (!Tick(500)) {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    }
     return Finish();
   }
   py::object Finish() {

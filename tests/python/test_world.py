@@ -1,5 +1,7 @@
 """swarm3d.World: stepping a scenario from Python, its snapshots, and agents written in Python."""
 
+import signal
+import threading
 import unittest
 
 import numpy as np
@@ -95,6 +97,26 @@ class WorldTest(unittest.TestCase):
         self.assertEqual(world.stop_reason, "max_seconds")
         self.assertEqual(rounds, sorted(rounds))
         self.assertGreaterEqual(len(rounds), 9)
+
+    def test_ctrl_c_stops_a_long_run_and_the_world_stays_usable(self):
+        previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+        self.addCleanup(signal.signal, signal.SIGINT, previous)
+        world = swarm3d.World(swarm3d.load(scenario_path("coverage_truncated_octahedron.yaml")))
+        threading.Timer(0.3, signal.raise_signal, (signal.SIGINT,)).start()
+        with self.assertRaises(KeyboardInterrupt):
+            world.run()
+        self.assertFalse(world.stopped)
+        ticks = world.ticks
+        self.assertFalse(world.tick())
+        self.assertEqual(world.ticks, ticks + 1)
+
+    def test_ctrl_c_stops_swarm3d_run(self):
+        previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+        self.addCleanup(signal.signal, signal.SIGINT, previous)
+        scenario = swarm3d.load(scenario_path("coverage_truncated_octahedron.yaml"))
+        threading.Timer(0.3, signal.raise_signal, (signal.SIGINT,)).start()
+        with self.assertRaises(KeyboardInterrupt):
+            swarm3d.run(scenario)
 
     def test_a_bad_agents_argument_is_refused(self):
         with self.assertRaises(ValueError):
