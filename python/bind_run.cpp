@@ -189,14 +189,15 @@ PyBatchResult Convert(const scenarios::BatchResult& b) {
         });
       } else if (!std::holds_alternative<std::vector<double>>(prototype)) {
         // numbers as floats; NaN where the trial failed (−1 "never" values are kept as they are)
-        p.trials[py::str(key)] = ScalarArray<double>(b.trials, [&](const scenarios::TrialRecord& r) {
-          const controllers::SummaryValue* v = scenarios::FindEntry(r.summary, key);
-          double x = std::numeric_limits<double>::quiet_NaN();
-          if (!r.ok || v == nullptr || !scenarios::NumericValue(*v, x)) {
-            return std::numeric_limits<double>::quiet_NaN();
-          }
-          return x;
-        });
+        p.trials[py::str(key)] =
+            ScalarArray<double>(b.trials, [&](const scenarios::TrialRecord& r) {
+              const controllers::SummaryValue* v = scenarios::FindEntry(r.summary, key);
+              double x = std::numeric_limits<double>::quiet_NaN();
+              if (!r.ok || v == nullptr || !scenarios::NumericValue(*v, x)) {
+                return std::numeric_limits<double>::quiet_NaN();
+              }
+              return x;
+            });
       }
     }
   }

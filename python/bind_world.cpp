@@ -194,8 +194,8 @@ class PyWorld {
     }
     agents_ = by_id;
     run_ = std::make_unique<scenarios::ScenarioRun>(
-        s.scenario, RunOptionsInMemory(), [&](engine::VehicleId id)
-                                              -> std::unique_ptr<engine::Agent> {
+        s.scenario, RunOptionsInMemory(),
+        [&](engine::VehicleId id) -> std::unique_ptr<engine::Agent> {
           if (agents_[id.value].is_none()) return nullptr;
           return std::make_unique<PythonAgent>(agents_[id.value]);
         });
@@ -295,9 +295,8 @@ py::dict SnapshotDict(const engine::Snapshot& s) {
   d["round"] = s.round;
   d["region"] = py::make_tuple(ToArray(s.region.min), ToArray(s.region.max));
   d["positions"] = PointsArray(s.vehicles, [](const VehicleState& v) { return v.pose.position_m; });
-  d["headings"] = PointsArray(s.vehicles, [](const VehicleState& v) {
-    return engine::Centreline(v.pose);
-  });
+  d["headings"] =
+      PointsArray(s.vehicles, [](const VehicleState& v) { return engine::Centreline(v.pose); });
   d["yaw"] = ScalarArray<double>(s.vehicles, [](const VehicleState& v) { return v.pose.yaw_rad; });
   d["pitch"] =
       ScalarArray<double>(s.vehicles, [](const VehicleState& v) { return v.pose.pitch_rad; });
@@ -305,8 +304,8 @@ py::dict SnapshotDict(const engine::Snapshot& s) {
   d["path_lengths"] =
       ScalarArray<double>(s.vehicles, [](const VehicleState& v) { return v.path_length_m; });
   d["alive"] = ScalarArray<bool>(s.vehicles, [](const VehicleState& v) { return v.alive; });
-  d["links"] = ReadOnlyArray<uint32_t>(
-      {static_cast<py::ssize_t>(s.links.size()), 2}, [&](uint32_t* out) {
+  d["links"] =
+      ReadOnlyArray<uint32_t>({static_cast<py::ssize_t>(s.links.size()), 2}, [&](uint32_t* out) {
         for (const auto& [i, j] : s.links) {
           *out++ = i;
           *out++ = j;
@@ -338,10 +337,13 @@ void BindWorld(py::module_& m) {
       .def_property_readonly("id", [](const PyContext& c) { return c.context.id.value; })
       .def_property_readonly("vehicle_count",
                              [](const PyContext& c) { return c.context.vehicle_count; })
-      .def_property_readonly("profile", [](const PyContext& c) { return ProfileDict(c.context.profile); })
-      .def_property_readonly("region", [](const PyContext& c) {
-        return py::make_tuple(ToArray(c.context.region.min), ToArray(c.context.region.max));
-      })
+      .def_property_readonly("profile",
+                             [](const PyContext& c) { return ProfileDict(c.context.profile); })
+      .def_property_readonly("region",
+                             [](const PyContext& c) {
+                               return py::make_tuple(ToArray(c.context.region.min),
+                                                     ToArray(c.context.region.max));
+                             })
       .def_property_readonly("sensing_range_m",
                              [](const PyContext& c) { return c.context.sensing_range_m; })
       .def_property_readonly("comm_range_m",
@@ -362,12 +364,11 @@ void BindWorld(py::module_& m) {
       .def_readonly("round_start", &PyObservation::round_start,
                     "the inbox is filled and a broadcast goes out this tick")
       .def_property_readonly("id", [](const PyObservation& o) { return o.self.id.value; })
-      .def_property_readonly("position", [](const PyObservation& o) {
-        return ToArray(o.self.pose.position_m);
-      })
-      .def_property_readonly("heading", [](const PyObservation& o) {
-        return ToArray(engine::Centreline(o.self.pose));
-      })
+      .def_property_readonly("position",
+                             [](const PyObservation& o) { return ToArray(o.self.pose.position_m); })
+      .def_property_readonly(
+          "heading",
+          [](const PyObservation& o) { return ToArray(engine::Centreline(o.self.pose)); })
       .def_property_readonly("yaw", [](const PyObservation& o) { return o.self.pose.yaw_rad; })
       .def_property_readonly("pitch", [](const PyObservation& o) { return o.self.pose.pitch_rad; })
       .def_property_readonly("speed", [](const PyObservation& o) { return o.self.speed_m_s; })
@@ -376,28 +377,42 @@ void BindWorld(py::module_& m) {
       .def_property_readonly("inbox", &InboxList,
                              "[(sender id, data)]: what neighbours broadcast last round; data is "
                              "None for a C++ agent's message")
-      .def_property_readonly("sightings", [](const PyObservation& o) {
-        py::list l;
-        for (const auto& t : o.sightings) l.append(py::make_tuple(t.id.value, ToArray(t.position_m)));
-        return l;
-      }, "[(target id, position)] within R_s now")
-      .def_property_readonly("proximity_positions", [](const PyObservation& o) {
-        return PointsArray(o.proximity, [](const engine::ProximitySighting& p) {
-          return p.relative_position_m;
-        });
-      }, "(k, 3): other vehicles within proximity range, relative to this one")
-      .def_property_readonly("proximity_velocities", [](const PyObservation& o) {
-        return PointsArray(o.proximity, [](const engine::ProximitySighting& p) {
-          return p.relative_velocity_m_s;
-        });
-      })
-      .def_property_readonly("proximity_radii", [](const PyObservation& o) {
-        return ScalarArray<double>(o.proximity,
+      .def_property_readonly(
+          "sightings",
+          [](const PyObservation& o) {
+            py::list l;
+            for (const auto& t : o.sightings)
+              l.append(py::make_tuple(t.id.value, ToArray(t.position_m)));
+            return l;
+          },
+          "[(target id, position)] within R_s now")
+      .def_property_readonly(
+          "proximity_positions",
+          [](const PyObservation& o) {
+            return PointsArray(o.proximity, [](const engine::ProximitySighting& p) {
+              return p.relative_position_m;
+            });
+          },
+          "(k, 3): other vehicles within proximity range, relative to this one")
+      .def_property_readonly("proximity_velocities",
+                             [](const PyObservation& o) {
+                               return PointsArray(o.proximity,
+                                                  [](const engine::ProximitySighting& p) {
+                                                    return p.relative_velocity_m_s;
+                                                  });
+                             })
+      .def_property_readonly("proximity_radii",
+                             [](const PyObservation& o) {
+                               return ScalarArray<double>(
+                                   o.proximity,
                                    [](const engine::ProximitySighting& p) { return p.radius_m; });
-      })
-      .def_property_readonly("wall_normals", [](const PyObservation& o) {
-        return PointsArray(o.walls, [](const engine::WallSighting& w) { return w.inward_normal; });
-      })
+                             })
+      .def_property_readonly("wall_normals",
+                             [](const PyObservation& o) {
+                               return PointsArray(o.walls, [](const engine::WallSighting& w) {
+                                 return w.inward_normal;
+                               });
+                             })
       .def_property_readonly("wall_distances", [](const PyObservation& o) {
         return ScalarArray<double>(o.walls,
                                    [](const engine::WallSighting& w) { return w.distance_m; });
@@ -406,8 +421,8 @@ void BindWorld(py::module_& m) {
   py::class_<PyDecision>(m, "Decision",
                          "A goal point (flown by guidance) or a command (speed, pitch rate, yaw "
                          "rate), both through collision avoidance; a broadcast at round starts.")
-      .def(py::init([](const py::object& goal, const py::object& command,
-                       const py::object& at_goal, bool done, py::object broadcast) {
+      .def(py::init([](const py::object& goal, const py::object& command, const py::object& at_goal,
+                       bool done, py::object broadcast) {
              PyDecision d;
              if (!goal.is_none() && !command.is_none()) {
                throw py::value_error("Decision: a goal or a command, not both");
@@ -425,9 +440,10 @@ void BindWorld(py::module_& m) {
            py::kw_only(), py::arg("goal") = py::none(), py::arg("command") = py::none(),
            py::arg("at_goal") = py::none(), py::arg("done") = false,
            py::arg("broadcast") = py::none())
-      .def_property_readonly("goal", [](const PyDecision& d) -> py::object {
-        return d.goal ? py::object(ToArray(*d.goal)) : py::none();
-      })
+      .def_property_readonly("goal",
+                             [](const PyDecision& d) -> py::object {
+                               return d.goal ? py::object(ToArray(*d.goal)) : py::none();
+                             })
       .def_readonly("done", &PyDecision::done)
       .def_readonly("broadcast", &PyDecision::broadcast);
 
@@ -439,8 +455,9 @@ void BindWorld(py::module_& m) {
       .def("round", &PyWorld::Round, "ticks to the end of the round; True once stopped")
       .def("run", &PyWorld::Run, "ticks to the stop rule and returns the Result")
       .def("finish", &PyWorld::Finish, "ends the run where it is and returns its Result")
-      .def("snapshot", [](const PyWorld& w) { return SnapshotDict(w.run().world().snapshot()); },
-           "the world now, as read-only arrays")
+      .def(
+          "snapshot", [](const PyWorld& w) { return SnapshotDict(w.run().world().snapshot()); },
+          "the world now, as read-only arrays")
       .def_property_readonly("stopped", [](const PyWorld& w) { return w.run().stopped(); })
       .def_property_readonly("stop_reason", [](const PyWorld& w) { return w.run().stop_reason(); })
       .def_property_readonly("time_s", [](const PyWorld& w) { return w.run().world().time_s(); })
@@ -451,9 +468,10 @@ void BindWorld(py::module_& m) {
                              [](const PyWorld& w) { return w.run().world().round_ended(); })
       .def_property_readonly("state_hash",
                              [](const PyWorld& w) { return w.run().world().StateHash(); })
-      .def_property_readonly("metrics", [](const PyWorld& w) {
-        return MetricsDict(w.run().columns(), w.run().rows());
-      }, "metrics.csv so far: column -> float array");
+      .def_property_readonly(
+          "metrics",
+          [](const PyWorld& w) { return MetricsDict(w.run().columns(), w.run().rows()); },
+          "metrics.csv so far: column -> float array");
 }
 
 }  // namespace swarm3d::python

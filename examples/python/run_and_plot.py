@@ -5,9 +5,9 @@
         [scenarios/coverage_hexagonal_prism.yaml] [--seed 3] [--out out/python_plot]
 
 The run is the CLI's, bit for bit (same metrics, summary and state hash for the same seed);
-the plot is coverage occupancy (and the share of the region sensed) over rounds for a coverage scenario, else the scenario's first
-metric. matplotlib is Debian's python3-matplotlib (optional: without it the run is printed and
-the script exits with status 77, "skipped").
+the plot is coverage occupancy (and the share of the region sensed) over rounds for a coverage
+scenario, else the scenario's first metric. matplotlib is Debian's python3-matplotlib
+(optional: without it the run is printed and the script exits with status 77, "skipped").
 """
 
 import argparse
@@ -47,7 +47,8 @@ def main():
     m = result.metrics
     metric = "occupancy_pct" if "occupancy_pct" in m else result.columns[5]
     fig, ax = plt.subplots(figsize=(8, 4.5), dpi=100)
-    ax.plot(m["round"], m[metric], color="#1f77b4", lw=2, label="vertices occupied, %" if metric == "occupancy_pct" else metric)
+    label = "vertices occupied, %" if metric == "occupancy_pct" else metric
+    ax.plot(m["round"], m[metric], color="#1f77b4", lw=2, label=label)
     if "covered_share" in m:
         ax.plot(m["round"], 100 * m["covered_share"], color="#2ca02c", lw=1.5, ls="--",
                 label="region within R_s of a vehicle, %")
@@ -57,7 +58,7 @@ def main():
                     xycoords=("data", "axes fraction"), xytext=(-6, 8),
                     textcoords="offset points", ha="right", color="grey")
     ax.set_xlabel("round")
-    ax.set_ylabel("vertices occupied, %" if metric == "occupancy_pct" else metric)
+    ax.set_ylabel(label)
     ax.set_title(f"{s['scenario']} (seed {s['seed']})")
     ax.grid(alpha=0.3)
     ax.legend(loc="center right")

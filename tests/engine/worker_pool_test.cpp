@@ -19,7 +19,8 @@ TEST(WorkerPool, EveryIndexRunsOnceWhateverTheThreadCount) {
     for (size_t n : {0u, 1u, 31u, 32u, 33u, 1000u}) {
       std::vector<std::atomic<int>> hits(n);
       pool.For(n, [&](size_t i) { hits[i].fetch_add(1); });
-      for (size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), 1) << threads << " " << n << " " << i;
+      for (size_t i = 0; i < n; ++i)
+        EXPECT_EQ(hits[i].load(), 1) << threads << " " << n << " " << i;
     }
   }
 }
@@ -47,7 +48,8 @@ TEST(WorkerPool, ManyLoopsInARow) {
   // one loop per tick, many ticks: no job is lost or run twice between the wake-ups
   WorkerPool pool(3);
   std::atomic<long> sum{0};
-  for (int k = 0; k < 2000; ++k) pool.For(64, [&](size_t i) { sum.fetch_add(static_cast<long>(i)); });
+  for (int k = 0; k < 2000; ++k)
+    pool.For(64, [&](size_t i) { sum.fetch_add(static_cast<long>(i)); });
   EXPECT_EQ(sum.load(), 2000L * (63 * 64 / 2));
 }
 

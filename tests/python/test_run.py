@@ -93,15 +93,17 @@ class RunTest(unittest.TestCase):
         # the rate beside a thread that holds no GIL (it sleeps), then beside a run
         idle, _ = spin_rate(threading.Thread(target=time.sleep, args=(0.2,)))
         # vehicles that never hear each other: the run lasts its whole minute of simulated time
-        scenario = swarm3d.load(RENDEZVOUS, set={
-            "vehicles.count": 10, "comms.range": 1, "stop.max_seconds": 60, "stop.no_progress_s": 0})
+        scenario = swarm3d.load(RENDEZVOUS, set={"vehicles.count": 10, "comms.range": 1,
+                                                 "stop.max_seconds": 60, "stop.no_progress_s": 0})
         done = []
-        running, elapsed = spin_rate(threading.Thread(target=lambda: done.append(swarm3d.run(scenario))))
+        worker = threading.Thread(target=lambda: done.append(swarm3d.run(scenario)))
+        running, elapsed = spin_rate(worker)
         self.assertTrue(done)
         self.assertGreater(elapsed, 0.05)
         # held for the run, the GIL would let this thread loop only between Python's 5 ms switch
         # intervals at its ends: a few per cent of the idle rate
-        self.assertGreater(running, 0.25 * idle, f"{running:.0f}/s beside the run, {idle:.0f}/s idle")
+        self.assertGreater(running, 0.25 * idle,
+                           f"{running:.0f}/s beside the run, {idle:.0f}/s idle")
 
     def test_any_thread_count_gives_the_same_run(self):
         # enough vehicles that the decisions are split among the threads

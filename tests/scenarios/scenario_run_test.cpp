@@ -91,8 +91,8 @@ TEST(ScenarioRun, OverriddenAgentsDriveTheirVehiclesAndTheRestKeepTheAlgorithms)
   int resets = 0;
   // every vehicle overridden: each holds still and is done, so the run ends on all_done at once
   {
-    ScenarioRun run(Rendezvous({"seed=1"}),
-                    {}, [&](engine::VehicleId) { return std::make_unique<Hover>(&resets); });
+    ScenarioRun run(Rendezvous({"seed=1"}), {},
+                    [&](engine::VehicleId) { return std::make_unique<Hover>(&resets); });
     EXPECT_EQ(resets, static_cast<int>(run.world().config().vehicle_count));
     EXPECT_TRUE(run.Tick());
     EXPECT_EQ(run.stop_reason(), "all_done");
