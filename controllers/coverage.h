@@ -95,6 +95,8 @@ class SpreadAgent : public Agent {
  private:
   void ConsensusRound(const Observation& o, SpreadMessage& out);
   void SpreadRound(const Observation& o, SpreadMessage& out);
+  /// What every message says of its sender: stage, grid seed and frame, vertex, position.
+  void DescribeSelf(const Observation& o, SpreadMessage& out) const;
   void EnterSpreading(const Observation& o);
   /// The point of the region (off its walls) nearest a vertex position: the flying goal.
   Vec3 Reachable(const Vec3& p) const;

@@ -40,6 +40,15 @@ void SpreadAgent::Reset(const AgentContext& context) {
   hearers_.clear();
 }
 
+void SpreadAgent::DescribeSelf(const Observation& o, SpreadMessage& out) const {
+  out.stage = stage_;
+  out.seed_m = seed_m_;
+  out.yaw_rad = yaw_rad_;
+  out.pitch_rad = pitch_rad_;
+  out.vertex = VertexKey(vertex_);
+  out.previous_m = o.self.pose.position_m;
+}
+
 Lattice SpreadAgent::CurrentLattice() const {
   return Lattice(params_.grid, context_.sensing_range_m, GridFrame{seed_m_, yaw_rad_, pitch_rad_});
 }
@@ -114,12 +123,7 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
   base_m_ = Reachable(lattice.Position(vertex_));
   if (agreed_rounds_ >= params_.agreement_rounds) EnterSpreading(o);
 
-  out.stage = stage_;
-  out.seed_m = seed_m_;
-  out.yaw_rad = yaw_rad_;
-  out.pitch_rad = pitch_rad_;
-  out.vertex = VertexKey(vertex_);
-  out.previous_m = o.self.pose.position_m;
+  DescribeSelf(o, out);
   out.relayed = std::move(heard);
   out.heard_only_spreading = false;
 }
@@ -319,12 +323,7 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   }
   base_m_ = Reachable(lattice.Position(vertex_));
 
-  out.stage = stage_;
-  out.seed_m = seed_m_;
-  out.yaw_rad = yaw_rad_;
-  out.pitch_rad = pitch_rad_;
-  out.vertex = VertexKey(vertex_);
-  out.previous_m = o.self.pose.position_m;
+  DescribeSelf(o, out);
   out.has_claim = has_claim_ && claim_.round == now;
   out.claim = claim_;
   out.relayed = std::move(heard);
