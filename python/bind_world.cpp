@@ -81,7 +81,11 @@ class PythonAgent final : public engine::Agent {
   void Reset(const engine::AgentContext& context) override {
     controllers::GuidanceParams params;
     if (py::hasattr(agent_, "guidance")) {
-      const py::dict g = agent_.attr("guidance").cast<py::dict>();
+      const py::object attr = agent_.attr("guidance");
+      if (!py::isinstance<py::dict>(attr)) {
+        throw py::type_error("guidance: a dict such as {\"arrival_tolerance_m\": 0.5}");
+      }
+      const py::dict g = attr.cast<py::dict>();
       for (const auto& [key, value] : g) {
         const std::string k = key.cast<std::string>();
         const double v = value.cast<double>();

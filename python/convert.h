@@ -36,10 +36,10 @@ inline py::array_t<double> ToArray(const engine::Vec3& v) {
 
 /// Any sequence of three numbers (tuple, list, array) as a Vec3; throws ValueError otherwise.
 inline engine::Vec3 ToVec3(const py::handle& h, const char* what) {
-  const py::sequence s = py::reinterpret_borrow<py::sequence>(h);
   if (!py::isinstance<py::sequence>(h) && !py::isinstance<py::array>(h)) {
     throw py::value_error(std::string(what) + ": expected three numbers");
   }
+  const py::sequence s = py::reinterpret_borrow<py::sequence>(h);
   if (py::len(s) != 3) throw py::value_error(std::string(what) + ": expected three numbers");
   return {s[0].cast<double>(), s[1].cast<double>(), s[2].cast<double>()};
 }

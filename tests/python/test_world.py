@@ -210,6 +210,21 @@ class PythonAgentTest(unittest.TestCase):
             world.tick()
         self.assertIn("swarm3d.Decision", str(caught.exception))
 
+    def test_bad_decisions_and_guidance_are_clear_errors(self):
+        with self.assertRaises(ValueError) as caught:
+            swarm3d.Decision(goal=(1, 2, 3), command=(1, 0, 0))
+        self.assertIn("not both", str(caught.exception))
+        with self.assertRaises(ValueError) as caught:
+            swarm3d.Decision(goal=(1, 2))
+        self.assertIn("Decision.goal", str(caught.exception))
+
+        class Tuned(GoTo):
+            guidance = {"arrival_tolerance": 0.5}  # the key has a unit suffix
+
+        with self.assertRaises(ValueError) as caught:
+            swarm3d.World(small(count=2), agents=[Tuned((1, 1, 1)), None])
+        self.assertIn("arrival_tolerance_m", str(caught.exception))
+
     def test_the_observation_is_local(self):
         seen = []
 
