@@ -16,7 +16,10 @@ constexpr double kOnVertexFraction = 0.3;
 // points of the fixed covered-volume sample
 constexpr int kCoveredSamples = 2000;
 
-const char* RuleName(SpreadRule r) { return r == SpreadRule::kExclusive ? "exclusive" : "literal"; }
+const char* RuleName(SpreadRule r) {
+  return r == SpreadRule::kExclusive ? "exclusive"
+                                     : (r == SpreadRule::kLiteral ? "literal" : "gradient");
+}
 const char* SetName(VertexSet s) { return s == VertexSet::kInside ? "inside" : "covering"; }
 const char* NeighbourhoodName(Neighbourhood n) {
   return n == Neighbourhood::kFace ? "face"
@@ -181,6 +184,10 @@ Summary CoverageAlgorithm::Summarize() const {
                {"rounds_to_full", full_ ? static_cast<int64_t>(rounds_to_full_) : int64_t{-1}},
                {"seconds_to_full", seconds_to_full_},
                {"consensus_rounds", consensus_rounds_},
+               // the thesis's steps: rounds of spreading after every agent has left consensus
+               {"spreading_steps", full_ && consensus_rounds_ >= 0
+                                       ? static_cast<int64_t>(rounds_to_full_) - consensus_rounds_
+                                       : int64_t{-1}},
                {"shared_vehicles", static_cast<int64_t>(last_.shared)},
                {"grid", std::string(GridName(params_.grid))},
                {"set", std::string(SetName(params_.set))},
@@ -206,6 +213,8 @@ bool ParseSpreadRule(std::string_view name, SpreadRule& rule) {
     rule = SpreadRule::kExclusive;
   else if (name == "literal")
     rule = SpreadRule::kLiteral;
+  else if (name == "gradient")
+    rule = SpreadRule::kGradient;
   else
     return false;
   return true;
@@ -237,9 +246,12 @@ std::vector<ParamSpec> SpreadParamSpecs() {
              {"inside", "covering"}),
       choice("neighbourhood", "face", "neighbour vertices a vehicle may spread to",
              {"face", "nearest", "index27"}),
-      choice("rule", "exclusive",
-             "exclusive: one newcomer per vertex per round; literal: the thesis's rule as written",
-             {"exclusive", "literal"}),
+      choice(
+          "rule", "exclusive",
+          "exclusive: one newcomer per vertex per round; literal: the thesis's rule as written; "
+          "gradient: exclusive claims, holders stay, the other vehicles follow hop counts to the "
+          "nearest vacancy",
+          {"exclusive", "literal", "gradient"}),
       number("agreement_tolerance_m", 0.05, "consensus seeds within this count as agreed, m", true),
       rounds,
       number("comm_margin_m", 1.0, "slack taken off R_c when judging who is in range, m", false),
@@ -287,10 +299,10 @@ AlgorithmInfo CoverageAlgorithmInfo() {
     const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.region.Center()});
     const size_t needed = probe.VerticesIn(w.region, params.set).size();
     if (w.vehicle_count < needed) {
-      remarks.push_back({"vehicles.count", std::to_string(w.vehicle_count) + " vehicles for about " +
-                                               std::to_string(needed) + " " + SetName(params.set) +
-                                               " vertices: full coverage needs at least " +
-                                               std::to_string(needed)});
+      remarks.push_back({"vehicles.count",
+                         std::to_string(w.vehicle_count) + " vehicles for about " +
+                             std::to_string(needed) + " " + SetName(params.set) +
+                             " vertices: full coverage needs at least " + std::to_string(needed)});
     }
     return remarks;
   };

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <set>
 #include <span>
@@ -28,7 +29,12 @@ inline constexpr double kCoverageWallClearance_m = 0.5;
 enum class SpreadRule {
   kExclusive,  ///< a vertex takes at most one newcomer per round (claims with random tickets)
   kLiteral,    ///< the thesis's rule: every agent moves at once, several may enter one vertex
+  kGradient,   ///< exclusive claims, but one holder per vertex stays and the other vehicles
+               ///< (guests) follow hop counts to the nearest vacancy their neighbours know of
 };
+
+/// Hop count of a vehicle that knows of no vacancy (gradient rule).
+inline constexpr uint16_t kNoVacancy = 0xffff;
 
 struct SpreadParams {
   GridKind grid = GridKind::kTruncatedOctahedron;
@@ -46,12 +52,18 @@ struct SpreadParams {
 /// The target vertex set of the agreed grid (coverage: the region's; shapes: the shape's).
 using TargetVertices = std::function<std::vector<VertexIndex>(const Lattice&, const engine::Box&)>;
 
-/// A claim to enter a vacant vertex in the round two after it was made.
+/// A claim to enter a vacant vertex, decided in the next round where every rival claimant is
+/// heard directly (`direct`, so one spreading round is one thesis step), else in the round after
+/// (the rivals' claims relayed).
 struct SpreadClaim {
   uint32_t from = 0;    ///< claimant's vehicle id
   uint64_t vertex = 0;  ///< VertexKey of the claimed vertex
   uint64_t round = 0;   ///< round the claim was made in
   uint64_t ticket = 0;  ///< random; the lowest ticket of a round wins the vertex
+  bool direct = false;  ///< decided in round + 1 (every rival within R_c), else in round + 2
+
+  /// The round the claim is decided in.
+  uint64_t due() const { return round + (direct ? 1 : 2); }
 };
 
 enum class SpreadStage : uint8_t { kConsensus, kRelocate, kSpread };
@@ -65,11 +77,13 @@ struct SpreadMessage : MessagePayload {
   uint64_t vertex = 0;     ///< VertexKey of the vertex it occupies at the end of this round
   Vec3 previous_m;         ///< where it was at this round's start (the relay's hearing point)
   bool has_claim = false;
-  SpreadClaim claim;                 ///< its own claim made this round
-  std::vector<SpreadClaim> relayed;  ///< claims it heard this round (two-hop information)
-  bool heard_only_spreading = true;  ///< every sender it heard this round was spreading
-  Vec3 base_m;                       ///< the point it holds a station about (its vertex), m
-  int32_t station = kNoStation;      ///< its station about base_m (controllers/stations.h)
+  SpreadClaim claim;                   ///< its own claim made this round
+  std::vector<SpreadClaim> relayed;    ///< claims it heard this round (two-hop information)
+  bool heard_only_spreading = true;    ///< every sender it heard this round was spreading
+  Vec3 base_m;                         ///< the point it holds a station about (its vertex), m
+  int32_t station = kNoStation;        ///< its station about base_m (controllers/stations.h)
+  bool guest = false;                  ///< gradient rule: on its vertex, but not its holder
+  uint16_t vacancy_hops = kNoVacancy;  ///< gradient rule: hops from its vertex to a vacancy
 };
 
 /// One vehicle's coverage/shape controller: consensus, (relocation), spreading.
@@ -103,8 +117,26 @@ class SpreadAgent : public Agent {
   /// Whether a claim made from vertex position q would have reached this agent (directly, or
   /// relayed by a sender it heard this round).
   bool Covered(const Vec3& q, const Vec3& self_m) const;
+  /// Whether every vertex a rival claimant of u could claim from (a neighbour of u) is heard
+  /// from this agent's vertex: directly within R_c less the margin, or with `relays` also
+  /// through a relay heard this round.
+  bool RivalsHeard(const Lattice& lattice, const VertexIndex& u, bool relays) const;
   /// The station about base_m_ among the senders that hold the same point: the flying goal.
   void TakeStation(const Observation& o, SpreadMessage& out);
+  /// Keeps what a sender said: where it is, what it claimed, whether it may claim.
+  void Remember(VehicleId from, const SpreadMessage& p, uint64_t now);
+  /// Whether a claim on u may be decided now: every sender that could claim u (last heard on,
+  /// or claiming, a neighbour vertex of u within R_c) was heard again this round, so a lost
+  /// message cannot have hidden a rival's claim.
+  bool KnownRivalsHeard(const Lattice& lattice, const VertexIndex& u, uint64_t now) const;
+  /// Gradient rule: keeps one holder per target vertex (the lowest id; a second one, met
+  /// through a lost claim, becomes a guest), and makes a guest alone there its holder.
+  void UpdateHolding(const Observation& o, bool on_target);
+  /// Gradient rule: a guest's move toward the nearest vacancy it has heard of (false: none).
+  bool FollowGradient(const Lattice& lattice, const std::map<uint64_t, uint16_t>& hops_at);
+  /// Gradient rule: hops from the agent's vertex to the nearest vacancy it knows of.
+  uint16_t VacancyHops(const Lattice& lattice, const std::set<uint64_t>& occupied,
+                       const std::map<uint64_t, uint16_t>& hops_at) const;
 
   SpreadParams params_;
   TargetVertices targets_fn_;
@@ -119,11 +151,23 @@ class SpreadAgent : public Agent {
   VertexIndex vertex_;
   Vec3 base_m_;  ///< the vertex's flying point (off the walls)
   int32_t station_ = kNoStation;
-  Vec3 station_base_m_;  ///< the point station_ is about
-  Vec3 goal_m_;  ///< the station about base_m_ it flies to
+  Vec3 station_base_m_;         ///< the point station_ is about
+  Vec3 goal_m_;                 ///< the station about base_m_ it flies to
   std::set<uint64_t> targets_;  ///< VertexKeys of the target set, fixed once spreading
   bool has_claim_ = false;
   SpreadClaim claim_;
+  bool holder_ = false;   ///< gradient rule: holds its target vertex (else a guest there)
+  bool demoted_ = false;  ///< gradient rule: stopped holding this round (claims from the next)
+  /// senders heard in recent rounds: where they said they are and what they claimed
+  struct Heard {
+    uint32_t id = 0;
+    uint64_t vertex = 0;   ///< VertexKey of the vertex it said it holds or flies to
+    uint64_t claimed = 0;  ///< VertexKey of the vertex it claimed then (its next vertex)
+    bool has_claim = false;
+    bool may_claim = true;  ///< gradient rule: a guest (a holder never claims)
+    uint64_t round = 0;     ///< the round it was last heard in
+  };
+  std::vector<Heard> heard_;
   std::vector<SpreadClaim> known_claims_;  ///< claims heard (direct and relayed), recent rounds
   std::vector<uint8_t> claim_seen_;        ///< scratch: (round mod 4, claimant) already known
   /// where this round's senders were when they heard last round's claims (relay points)
@@ -188,7 +232,7 @@ class CoverageAlgorithm : public Algorithm {
   std::vector<OverlayPoint> overlay_;
 };
 
-/// Parses "exclusive" / "literal".
+/// Parses "exclusive" / "literal" / "gradient".
 bool ParseSpreadRule(std::string_view name, SpreadRule& rule);
 /// Parses "inside" / "covering".
 bool ParseVertexSet(std::string_view name, VertexSet& set);

@@ -1,6 +1,6 @@
 // The onboard side of complete sensing coverage (thesis ch. 2): each SpreadAgent agrees on the
 // common grid by consensus (eqs. cons1, cons2), then spreads into vacant neighbour vertices
-// (eq. "random coverage", with the exclusive or the literal rule). CoverageAlgorithm
+// (eq. "random coverage", with the exclusive, gradient or literal rule). CoverageAlgorithm
 // (coverage.cpp) judges the run.
 #include <algorithm>
 #include <cmath>
@@ -14,6 +14,8 @@ namespace {
 
 // two vehicles whose vertex points are this close hold stations about one point, m
 constexpr double kSamePoint_m = 0.5;
+// how long a sender heard is remembered where it said it was (rivals a lost message may hide)
+constexpr uint64_t kHeardRounds = 4;
 
 }  // namespace
 
@@ -36,6 +38,8 @@ void SpreadAgent::Reset(const AgentContext& context) {
   targets_.clear();
   has_claim_ = false;
   claim_ = {};
+  holder_ = demoted_ = false;
+  heard_.clear();
   known_claims_.clear();
   hearers_.clear();
 }
@@ -66,6 +70,7 @@ Decision SpreadAgent::Step(const Observation& o) {
     has_seed_ = true;
   }
   if (o.round_start) {
+    std::erase_if(heard_, [&](const Heard& h) { return h.round + kHeardRounds < o.round; });
     auto out = std::make_shared<SpreadMessage>();
     if (stage_ == SpreadStage::kConsensus) {
       ConsensusRound(o, *out);
@@ -88,6 +93,7 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
   for (const Message& m : o.inbox) {
     const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
     if (p == nullptr) continue;
+    Remember(m.from, *p, o.round);
     seeds.push_back(p->seed_m);
     yaws.push_back(p->yaw_rad);
     pitches.push_back(p->pitch_rad);
@@ -113,8 +119,8 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
   // agreement, decided locally: own change and every neighbour's seed within the tolerance (an
   // angle counts by the displacement it causes one R_s away), for several rounds in a row
   const double tol = params_.agreement_tolerance_m;
-  const bool agreed = LocallyAgreed(before, seed_m_, seeds, tol) &&
-                      turned_rad * context_.sensing_range_m <= tol;
+  const bool agreed =
+      LocallyAgreed(before, seed_m_, seeds, tol) && turned_rad * context_.sensing_range_m <= tol;
   agreed_rounds_ = agreed ? agreed_rounds_ + 1 : 0;
 
   // eq. cons2: move to the nearest vertex of the grid the current seed defines
@@ -174,12 +180,29 @@ void SpreadAgent::TakeStation(const Observation& o, SpreadMessage& out) {
   } else if (station_ == kNoStation) {
     // nobody said they hold this point (while the grids still move, nobody can): the first
     // station no vehicle the proximity sensor sees is on
-    station_ = FreeStation(o, base_m_, spacing_m, can_hover, allowed, guidance_.avoidance().SafetyDistance());
+    station_ = FreeStation(o, base_m_, spacing_m, can_hover, allowed,
+                           guidance_.avoidance().SafetyDistance());
   }
   station_base_m_ = base_m_;
   goal_m_ = StationPoint(base_m_, station_, spacing_m, can_hover, allowed);
   out.base_m = base_m_;
   out.station = station_;
+}
+
+bool SpreadAgent::RivalsHeard(const Lattice& lattice, const VertexIndex& u, bool relays) const {
+  const Vec3 here_m = lattice.Position(vertex_);
+  for (const VertexIndex& q : lattice.Neighbours(u, params_.neighbourhood)) {
+    const Vec3 qm = lattice.Position(q);
+    // the walls keep every vehicle in the region, and the vertex a vehicle holds is its
+    // nearest, so no rival can sit on a vertex farther than R_s from the region
+    const bool reachable = Distance(qm, context_.region.Clamp(qm)) <= context_.sensing_range_m;
+    if (q == vertex_ || !reachable) continue;
+    const bool heard = relays
+                           ? Covered(qm, here_m)
+                           : Distance(qm, here_m) <= context_.comm_range_m - params_.comm_margin_m;
+    if (!heard) return false;
+  }
+  return true;
 }
 
 bool SpreadAgent::Covered(const Vec3& q, const Vec3& self_m) const {
@@ -189,6 +212,112 @@ bool SpreadAgent::Covered(const Vec3& q, const Vec3& self_m) const {
     if (Distance(h, q) <= reach) return true;
   }
   return false;
+}
+
+void SpreadAgent::Remember(VehicleId from, const SpreadMessage& p, uint64_t now) {
+  // (a sender still agreeing on the grid names its vertex on a grid nearly agreed)
+  auto it = std::find_if(heard_.begin(), heard_.end(),
+                         [&](const Heard& h) { return h.id == from.value; });
+  if (it == heard_.end()) it = heard_.insert(heard_.end(), Heard{from.value});
+  it->vertex = p.vertex;
+  it->has_claim = p.has_claim;
+  it->claimed = p.claim.vertex;
+  it->may_claim =
+      params_.rule != SpreadRule::kGradient || p.guest || p.stage != SpreadStage::kSpread;
+  it->round = now;
+}
+
+bool SpreadAgent::KnownRivalsHeard(const Lattice& lattice, const VertexIndex& u,
+                                   uint64_t now) const {
+  // a sender not heard this round may have moved a neighbour step in every round since: it may
+  // now hold u, or claim u from next to it, if it was that near when last heard
+  const Vec3 u_m = lattice.Position(u);
+  double step_m = 0.0;
+  for (const VertexIndex& q : lattice.Neighbours(u, params_.neighbourhood)) {
+    step_m = std::max(step_m, Distance(lattice.Position(q), u_m));
+  }
+  for (const Heard& h : heard_) {
+    if (h.round == now) continue;                // its claim of last round, if any, is known
+    if (h.vertex == VertexKey(u)) return false;  // it may hold u still
+    if (!h.may_claim) continue;
+    const double moves = static_cast<double>(now - h.round) + 1.0;
+    const double said_m = Distance(lattice.Position(VertexFromKey(h.vertex)), u_m);
+    const double claimed_m =
+        h.has_claim ? Distance(lattice.Position(VertexFromKey(h.claimed)), u_m) : said_m;
+    if (std::min(said_m, claimed_m) <= moves * step_m + 1e-6) return false;
+  }
+  return true;
+}
+
+void SpreadAgent::UpdateHolding(const Observation& o, bool on_target) {
+  if (!on_target) {
+    holder_ = false;
+    return;
+  }
+  // the holders and guests that said they are on this vertex
+  const uint64_t here = VertexKey(vertex_);
+  bool lower_holder = false, any_holder = false, lower_guest = false;
+  for (const Message& m : o.inbox) {
+    const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
+    if (p == nullptr || p->vertex != here) continue;
+    // one still agreeing on the grid will be a guest when it starts spreading
+    const bool holds = p->stage == SpreadStage::kSpread && !p->guest;
+    const bool lower = m.from.value < context_.id.value;
+    any_holder = any_holder || holds;
+    lower_holder = lower_holder || (holds && lower);
+    lower_guest = lower_guest || (!holds && lower);
+  }
+  if (holder_) {
+    // two holders of one vertex (a claim lost on the way): the higher id leaves as a guest,
+    // claiming from the next round, when its neighbours know it may
+    holder_ = !lower_holder;
+    demoted_ = !holder_;
+  } else {
+    // a vertex with guests only (its holder failed, or spreading has just begun): the lowest id
+    holder_ = !any_holder && !lower_guest;
+  }
+}
+
+bool SpreadAgent::FollowGradient(const Lattice& lattice,
+                                 const std::map<uint64_t, uint16_t>& hops_at) {
+  // the neighbour vertices with the fewest hops to a vacancy (all occupied: a guest may pass)
+  std::vector<VertexIndex> best;
+  uint16_t fewest = kNoVacancy;
+  std::vector<VertexIndex> occupied_targets;
+  for (const VertexIndex& u : lattice.Neighbours(vertex_, params_.neighbourhood)) {
+    const auto it = hops_at.find(VertexKey(u));
+    if (it == hops_at.end()) continue;
+    if (targets_.count(it->first) != 0) occupied_targets.push_back(u);
+    if (it->second < fewest) {
+      fewest = it->second;
+      best.clear();
+    }
+    if (it->second == fewest && fewest != kNoVacancy) best.push_back(u);
+  }
+  // none heard of: a random walk over the occupied target vertices around, to hear more
+  const std::vector<VertexIndex>& choices = best.empty() ? occupied_targets : best;
+  if (choices.empty()) return false;
+  vertex_ = choices[rng_.UniformInt(choices.size())];
+  return true;
+}
+
+uint16_t SpreadAgent::VacancyHops(const Lattice& lattice, const std::set<uint64_t>& occupied,
+                                  const std::map<uint64_t, uint16_t>& hops_at) const {
+  // one hop to a vacant target neighbour within R_c, else one more than a neighbour's count
+  const Vec3 here_m = lattice.Position(vertex_);
+  const double reach = context_.comm_range_m - params_.comm_margin_m;
+  uint32_t hops = kNoVacancy;
+  for (const VertexIndex& u : lattice.Neighbours(vertex_, params_.neighbourhood)) {
+    const uint64_t key = VertexKey(u);
+    if (targets_.count(key) != 0 && occupied.count(key) == 0 &&
+        Distance(lattice.Position(u), here_m) <= reach) {
+      return 1;
+    }
+    const auto it = hops_at.find(key);
+    if (it != hops_at.end() && it->second != kNoVacancy)
+      hops = std::min<uint32_t>(hops, it->second + 1u);
+  }
+  return static_cast<uint16_t>(std::min<uint32_t>(hops, kNoVacancy - 1u));
 }
 
 void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
@@ -215,12 +344,17 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
     return first;
   };
   for (const SpreadClaim& c : known_claims_) fresh(c);
+  // who was heard where in the last rounds, and the hop counts to a vacancy at each vertex
+  std::map<uint64_t, uint16_t> hops_at;
   for (const Message& m : o.inbox) {
     const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
     if (p == nullptr) continue;
     hearers_.push_back(p->previous_m);
+    Remember(m.from, *p, now);
     if (p->stage == SpreadStage::kSpread) {
       occupied.insert(p->vertex);
+      auto [at, added] = hops_at.emplace(p->vertex, p->vacancy_hops);
+      if (!added) at->second = std::min(at->second, p->vacancy_hops);
     } else {
       senders_spreading = false;
     }
@@ -234,62 +368,74 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
     if (fresh(c)) known_claims_.push_back(c);
   }
   only_spreading = only_spreading && senders_spreading;
+  // a sender not heard this round (a lost message) still holds what it last said it held
+  for (const Heard& h : heard_) {
+    if (h.round != now) occupied.insert(h.vertex);
+  }
   std::sort(known_claims_.begin(), known_claims_.end(),
             [](const SpreadClaim& a, const SpreadClaim& b) {
               return std::tie(a.round, a.from) < std::tie(b.round, b.from);
             });
 
-  const Vec3 here_m = lattice.Position(vertex_);
-  const uint64_t here = VertexKey(vertex_);
-  const bool on_target = targets_.count(here) != 0;
   const double reach = context_.comm_range_m - params_.comm_margin_m;
   bool moved = false;
+  VertexIndex left;  // the vertex a claim won this round left (not claimed back at once)
+  bool has_left = false;
 
-  // exclusive entry: a claim made two rounds ago is decided now. It enters when the vertex is
-  // still vacant, every sender heard (and every sender they heard) is spreading, its ticket is
-  // the lowest of that round's claims for the vertex (heard directly last round, or relayed this
-  // round), and every vertex a rival could have claimed from is within R_c of this vehicle or of
-  // a relay it heard this round, so no rival's claim can have gone unheard.
-  if (params_.rule == SpreadRule::kExclusive && has_claim_ && claim_.round + 2 <= now) {
-    bool enter = claim_.round + 2 == now && occupied.count(claim_.vertex) == 0 && only_spreading;
+  // exclusive entry: a claim is decided in the round it is due (the next one when every rival
+  // is heard directly, else the one after). It enters when the vertex is still vacant, every
+  // sender heard is spreading (for a relayed claim, every sender they heard too), its ticket is
+  // the lowest of that round's claims for the vertex, and every vertex a rival could have
+  // claimed from is within R_c of this vehicle (or, relayed, of a relay it heard this round),
+  // so no rival's claim can have gone unheard.
+  if (params_.rule != SpreadRule::kLiteral && has_claim_ && claim_.due() <= now) {
+    bool enter = claim_.due() == now && occupied.count(claim_.vertex) == 0 &&
+                 (claim_.direct ? senders_spreading : only_spreading);
     for (const SpreadClaim& c : known_claims_) {
       if (!enter) break;
       if (c.vertex != claim_.vertex || c.round != claim_.round || c.from == claim_.from) continue;
       enter = std::tie(claim_.ticket, claim_.from) < std::tie(c.ticket, c.from);
     }
     const VertexIndex u = VertexFromKey(claim_.vertex);
-    for (const VertexIndex& q : lattice.Neighbours(u, params_.neighbourhood)) {
-      if (!enter) break;
-      const Vec3 qm = lattice.Position(q);
-      // the walls keep every vehicle in the region, and the vertex a vehicle holds is its
-      // nearest, so no rival can sit on a vertex farther than R_s from the region
-      const bool reachable = Distance(qm, context_.region.Clamp(qm)) <= context_.sensing_range_m;
-      if (q == vertex_ || !reachable) continue;
-      enter = Covered(qm, here_m);
-    }
+    enter = enter && RivalsHeard(lattice, u, !claim_.direct) && KnownRivalsHeard(lattice, u, now);
     has_claim_ = false;
     if (enter) {
+      left = vertex_;
+      has_left = true;
       vertex_ = u;
+      holder_ = true;
       moved = true;
     }
   }
 
   // eq. "random coverage": S = own vertex and its unoccupied neighbours of the target set, each
-  // picked with probability 1/|S|; a vehicle off the target set must leave its vertex
-  if (!moved && !has_claim_) {
+  // picked with probability 1/|S|; a vehicle off the target set must leave its vertex. A claim
+  // won this round is flown now, and the next one is made from the vertex it flies to, so a
+  // vehicle can move in every round.
+  const Vec3 here_m = lattice.Position(vertex_);
+  const bool on_target = targets_.count(VertexKey(vertex_)) != 0;
+  const bool gradient = params_.rule == SpreadRule::kGradient;
+  demoted_ = false;
+  if (gradient && !moved) UpdateHolding(o, on_target);
+  // the gradient rule's holders stay: vacancies are filled by the guests
+  const bool may_choose = params_.rule == SpreadRule::kLiteral
+                              ? !moved
+                              : !has_claim_ && !(gradient && (holder_ || demoted_));
+  if (may_choose) {
     std::vector<VertexIndex> choices;
-    if (on_target) choices.push_back(vertex_);
+    if (on_target && !gradient) choices.push_back(vertex_);
     for (const VertexIndex& u : lattice.Neighbours(vertex_, params_.neighbourhood)) {
       const uint64_t key = VertexKey(u);
       if (targets_.count(key) == 0 || occupied.count(key) != 0) continue;
-      if (params_.rule == SpreadRule::kExclusive) {
-        // a vacancy must be near enough that its occupant would be heard, and not claimed by
-        // an older claim still to be decided (one decided now shows as occupied when this one
-        // is decided, so it does not block: a claimant that keeps losing cannot starve others)
-        if (Distance(lattice.Position(u), here_m) > reach) continue;
+      if (params_.rule != SpreadRule::kLiteral) {
+        // a vacancy must be near enough that its occupant would be heard, not the one just
+        // left, and not claimed by a claim still to be decided (one decided now shows as
+        // occupied when this one is decided, so it does not block: a claimant that keeps
+        // losing cannot starve others)
+        if (Distance(lattice.Position(u), here_m) > reach || (has_left && u == left)) continue;
         const bool pending =
             std::any_of(known_claims_.begin(), known_claims_.end(),
-                        [&](const SpreadClaim& c) { return c.vertex == key && c.round + 2 > now; });
+                        [&](const SpreadClaim& c) { return c.vertex == key && c.due() > now; });
         if (pending) continue;
       }
       choices.push_back(u);
@@ -302,10 +448,14 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
           moved = true;
         } else {
           has_claim_ = true;
-          claim_ = SpreadClaim{context_.id.value, VertexKey(pick), now, rng_.Next()};
+          claim_ = SpreadClaim{context_.id.value, VertexKey(pick), now, rng_.Next(),
+                               RivalsHeard(lattice, pick, false)};
         }
       }
-    } else if (!on_target) {
+    } else if (gradient && FollowGradient(lattice, hops_at)) {
+      // no vacancy next to it: a guest follows the hop counts toward the nearest one heard of
+      moved = true;
+    } else if (!on_target && !moved) {
       // off the target set with no vacancy in reach: step to the neighbour off the set nearest
       // the region's centre (vertices off the set hold any number of vehicles)
       const Vec3 centre = context_.region.Center();
@@ -324,8 +474,12 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   base_m_ = Reachable(lattice.Position(vertex_));
 
   DescribeSelf(o, out);
+  out.guest = gradient && !holder_;
+  if (gradient) out.vacancy_hops = VacancyHops(lattice, occupied, hops_at);
   out.has_claim = has_claim_ && claim_.round == now;
   out.claim = claim_;
+  // only claims decided with relays need relaying: a direct claim's rivals heard it themselves
+  std::erase_if(heard, [](const SpreadClaim& c) { return c.direct; });
   out.relayed = std::move(heard);
   out.heard_only_spreading = senders_spreading;
 }

@@ -3,8 +3,10 @@
 # vertices (eq. "random coverage") until every vertex inside the region is occupied.
 # The region's volume holds on average 100 truncated-octahedral cells (V / cell volume), as in
 # the thesis's Table comp1 (TO 100 / cube 172 / hexagonal prism 140 / rhombic dodecahedron 142
-# vertices; 17 / 28 / 23 / 22 steps). The rule is exclusive (one newcomer per vertex per round);
-# --set algorithm.rule=literal runs the thesis's rule as written.
+# vertices; 17 / 28 / 23 / 22 steps): compare those steps with the summary's spreading_steps
+# (rounds after consensus). The rule is exclusive (one newcomer per vertex per round, a claim
+# flown in the round after it is made); --set algorithm.rule=gradient sends spare vehicles down
+# hop counts to the vacancies, --set algorithm.rule=literal runs the thesis's rule as written.
 # Run it:  swarm3d run scenarios/coverage_hexagonal_prism.yaml --frames
 name: coverage_hexagonal_prism
 seed: 1

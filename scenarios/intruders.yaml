@@ -1,8 +1,11 @@
-# Intruder detection (thesis ch. 2): 110 quadrotors cover the region on the truncated-octahedral
+# Intruder detection (thesis ch. 2): 150 quadrotors cover the region on the truncated-octahedral
 # grid (as coverage_truncated_octahedron.yaml, but with the covering vertex set, so no point of
 # the region is left farther than R_s from a vertex) while 4 intruders fly in from outside on
 # straight lines. The summary lists when each intruder was first detected
 # (intruder_first_detect_s, -1 if never); the run ends once coverage is full and all are seen.
+# The rule is gradient: with 150 vehicles for about 142 covering vertices there are few spare
+# vehicles, and the random rule's end game (the last vacancies far from them) crawls past 4 000
+# rounds; the gradient rule sends the spare vehicles down hop counts to the vacancies.
 # Run it:  swarm3d run scenarios/intruders.yaml --frames
 name: intruders
 seed: 1
@@ -34,7 +37,7 @@ algorithm:
   grid: truncated_octahedron
   set: covering
   neighbourhood: face
-  rule: exclusive
+  rule: gradient         # holders stay, spare vehicles follow hop counts to the vacancies
 
 stop:
   max_rounds: 4000

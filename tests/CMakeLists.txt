@@ -60,6 +60,7 @@ swarm3d_add_test(engine_worker_pool_test SOURCES engine/worker_pool_test.cpp LIB
 swarm3d_add_test(engine_bullet_abi_test SOURCES engine/bullet_abi_test.cpp LIBS swarm3d::bullet)
 swarm3d_add_test(coverage_test SOURCES controllers/coverage_test.cpp
   LIBS swarm3d::coverage swarm3d::scenarios)
+swarm3d_add_test(spread_rules_test SOURCES controllers/spread_rules_test.cpp LIBS swarm3d::coverage)
 swarm3d_add_test(formation_scenarios_test SOURCES scenarios/formation_scenarios_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(search_scenarios_test SOURCES scenarios/search_scenarios_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(runner_test SOURCES scenarios/runner_test.cpp LIBS swarm3d::scenarios)

@@ -12,91 +12,20 @@
 #include "engine/rng.h"
 #include "scenarios/loader.h"
 #include "scenarios/runner.h"
+#include "tests/controllers/spread_harness.h"
 
 namespace swarm3d::controllers {
 namespace {
 
 using engine::Box;
 using engine::Vec3;
-
-AgentContext Context(uint32_t id, uint32_t count, const Box& region, double rs, double rc,
-                     uint64_t seed) {
-  AgentContext c;
-  c.id = VehicleId{id};
-  c.vehicle_count = count;
-  c.region = region;
-  c.sensing_range_m = rs;
-  c.comm_range_m = rc;
-  c.seed = seed;
-  return c;
-}
-
-TargetVertices RegionTargets(VertexSet set) {
-  return
-      [set](const Lattice& lattice, const Box& region) { return lattice.VerticesIn(region, set); };
-}
-
-/// Rounds of ideal motion: each agent is at its last goal when the next round starts.
-struct Harness {
-  /// Vehicles placed uniformly in the region, in pairs mirrored through its centre (and one on
-  /// the centre when n is odd): the point symmetry makes the consensus end on the centre.
-  Harness(const SpreadParams& params, TargetVertices targets, uint32_t n, const Box& region,
-          double rs, double rc, uint64_t seed)
-      : rc_m(rc) {
-    engine::Rng rng(seed, 0, engine::StreamKind::kPlacement, 0);
-    const Vec3 c = region.Center();
-    for (uint32_t i = 0; i < n; ++i) {
-      agents.push_back(std::make_unique<SpreadAgent>(params, targets));
-      agents.back()->Reset(Context(i, n, region, rs, rc, seed));
-      if (i % 2 == 1) {
-        positions.push_back(c * 2.0 - positions.back());
-      } else {
-        positions.push_back(i + 1 == n ? c : rng.InBox(region));
-      }
-    }
-    outbox.resize(n);
-  }
-
-  /// One round; returns the agents that moved to a new position.
-  std::vector<uint32_t> Round() {
-    const size_t n = agents.size();
-    std::vector<std::shared_ptr<const MessagePayload>> sent(n);
-    std::vector<uint32_t> moved;
-    for (size_t i = 0; i < n; ++i) {
-      std::vector<Message> inbox;
-      for (size_t j = 0; j < n; ++j) {
-        if (j == i || !outbox[j] || Distance(positions[i], positions[j]) > rc_m) continue;
-        inbox.push_back({VehicleId{static_cast<uint32_t>(j)}, outbox[j]});
-      }
-      Observation o;
-      o.round = round;
-      o.round_start = true;
-      o.self.id = VehicleId{static_cast<uint32_t>(i)};
-      o.self.pose.position_m = positions[i];
-      o.inbox = inbox;
-      sent[i] = agents[i]->Step(o).broadcast;
-    }
-    for (size_t i = 0; i < n; ++i) {
-      const Vec3 goal = agents[i]->CurrentLattice().Position(agents[i]->vertex());
-      if (Distance(goal, positions[i]) > 1e-9) moved.push_back(static_cast<uint32_t>(i));
-      positions[i] = goal;
-    }
-    outbox = std::move(sent);
-    ++round;
-    return moved;
-  }
-
-  bool AllSpreading() const {
-    return std::all_of(agents.begin(), agents.end(),
-                       [](const auto& a) { return a->stage() == SpreadStage::kSpread; });
-  }
-
-  double rc_m;
-  uint64_t round = 0;
-  std::vector<std::unique_ptr<SpreadAgent>> agents;
-  std::vector<Vec3> positions;
-  std::vector<std::shared_ptr<const MessagePayload>> outbox;
-};
+using testing_spread::Context;
+using testing_spread::Harness;
+using testing_spread::kSpreadRegion;
+using testing_spread::RegionTargets;
+using testing_spread::Spread;
+using testing_spread::SpreadOutcome;
+using testing_spread::SpreadVertices;
 
 TEST(CoverageTest, ConsensusRoundAveragesSeedsAndMovesToTheNearestVertex) {
   const Box region{{0, 0, 0}, {100, 100, 100}};
@@ -141,68 +70,6 @@ TEST(CoverageTest, ConsensusReachesAgreementOnAConnectedGraph) {
     const Vec3 p = h.positions[i];
     EXPECT_LE(Distance(common.Position(common.Nearest(p)), p), 3 * params.agreement_tolerance_m);
   }
-}
-
-struct SpreadOutcome {
-  bool full = false;
-  uint64_t rounds = 0;
-  int max_newcomers = 0;  ///< most vehicles entering one vertex in one spreading round
-  bool occupancy_dropped = false;
-  size_t vertices = 0;
-  size_t occupied = 0;
-  size_t on_target = 0;
-  size_t shared_vertices = 0;
-};
-
-const Box kSpreadRegion{{0, 0, 0}, {50, 50, 40}};
-
-/// Vertices of the spreading region on the grid the symmetric consensus agrees on.
-uint32_t SpreadVertices() {
-  const Lattice lattice(GridKind::kTruncatedOctahedron, 10.0, GridFrame{kSpreadRegion.Center()});
-  return static_cast<uint32_t>(lattice.VerticesIn(kSpreadRegion, VertexSet::kInside).size());
-}
-
-SpreadOutcome Spread(SpreadRule rule, uint32_t n, uint64_t seed, int max_rounds,
-                     double rc_m = 40.0) {
-  const Box region = kSpreadRegion;
-  SpreadParams params;
-  params.rule = rule;
-  Harness h(params, RegionTargets(VertexSet::kInside), n, region, 10.0, rc_m, seed);
-  SpreadOutcome out;
-  size_t last_occupied = 0;
-  bool spreading = false;  // every agent spread already at the start of this round
-  for (int r = 0; r < max_rounds; ++r) {
-    const std::vector<uint32_t> moved = h.Round();
-    if (!spreading) {
-      spreading = h.AllSpreading();
-      continue;
-    }
-    const Lattice lattice = h.agents[0]->CurrentLattice();
-    const auto targets = lattice.VerticesIn(region, VertexSet::kInside);
-    const std::set<VertexIndex> target_set(targets.begin(), targets.end());
-    std::map<VertexIndex, int> holders, newcomers;
-    for (const Vec3& p : h.positions) ++holders[lattice.Nearest(p)];
-    for (uint32_t i : moved) ++newcomers[lattice.Nearest(h.positions[i])];
-    for (const auto& [v, c] : newcomers) {
-      if (target_set.count(v)) out.max_newcomers = std::max(out.max_newcomers, c);
-    }
-    out.vertices = targets.size();
-    out.occupied = out.on_target = out.shared_vertices = 0;
-    for (const auto& [v, c] : holders) {
-      if (!target_set.count(v)) continue;
-      ++out.occupied;
-      out.on_target += static_cast<size_t>(c);
-      out.shared_vertices += c > 1;
-    }
-    out.occupancy_dropped = out.occupancy_dropped || out.occupied < last_occupied;
-    last_occupied = out.occupied;
-    if (out.occupied == out.vertices) {
-      out.full = true;
-      out.rounds = h.round;
-      break;
-    }
-  }
-  return out;
 }
 
 TEST(CoverageTest, ExclusiveSpreadingFillsEveryVertexOneNewcomerAtATime) {
