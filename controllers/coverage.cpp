@@ -37,6 +37,7 @@ CoverageAlgorithm::CoverageAlgorithm(const SpreadParams& params, TargetVertices 
   for (int i = 0; i < kCoveredSamples; ++i) samples_m_.push_back(rng.InBox(run.world.region));
   // every intruder is undetected (−1) until a round has seen it
   intruder_detect_s_.assign(run.world.targets.intruder_count, -1.0);
+  intruder_entry_s_.assign(run.world.targets.intruder_count, -1.0);
 }
 
 RoundRule CoverageAlgorithm::Rounds() const {
@@ -166,10 +167,12 @@ void CoverageAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Age
   }
   // intruders: when each was first detected
   intruder_detect_s_.clear();
+  intruder_entry_s_.clear();
   intruders_pending_ = false;
   for (const engine::TargetState& t : snapshot.targets) {
     if (t.kind != engine::TargetKind::kIntruder) continue;
     intruder_detect_s_.push_back(t.found ? t.first_detect_time_s : -1.0);
+    intruder_entry_s_.push_back(t.entry_time_s);
     intruders_pending_ = intruders_pending_ || !t.found;
   }
 }
@@ -193,7 +196,19 @@ Summary CoverageAlgorithm::Summarize() const {
                {"set", std::string(SetName(params_.set))},
                {"neighbourhood", std::string(NeighbourhoodName(params_.neighbourhood))},
                {"rule", std::string(RuleName(params_.rule))}};
-  if (!intruder_detect_s_.empty()) s.push_back({"intruder_first_detect_s", intruder_detect_s_});
+  if (!intruder_detect_s_.empty()) {
+    // from entering the region to the first sighting (0: seen from inside before it crossed
+    // the wall), −1 while it has not entered or not been seen
+    std::vector<double> delay_s;
+    for (size_t k = 0; k < intruder_detect_s_.size(); ++k) {
+      const double entry = k < intruder_entry_s_.size() ? intruder_entry_s_[k] : -1.0;
+      const double seen = intruder_detect_s_[k];
+      delay_s.push_back(entry >= 0.0 && seen >= 0.0 ? std::max(0.0, seen - entry) : -1.0);
+    }
+    s.push_back({"intruder_first_detect_s", intruder_detect_s_});
+    s.push_back({"intruder_entry_s", intruder_entry_s_});
+    s.push_back({"intruder_detect_delay_s", delay_s});
+  }
   return s;
 }
 
@@ -282,7 +297,8 @@ AlgorithmInfo CoverageAlgorithmInfo() {
   info.doc = "complete sensing coverage: consensus on a grid (eqs. cons1-2), then random spreading";
   info.params = SpreadParamSpecs();
   info.make = [](const ParamSet& set, const RunContext& run) -> std::unique_ptr<Algorithm> {
-    const SpreadParams params = SpreadParamsFrom(set);
+    SpreadParams params = SpreadParamsFrom(set);
+    params.lossy_links = run.world.comms.loss > 0.0;
     const VertexSet vertex_set = params.set;
     TargetVertices targets = [vertex_set](const Lattice& lattice, const engine::Box& region) {
       return lattice.VerticesIn(region, vertex_set);
@@ -296,13 +312,18 @@ AlgorithmInfo CoverageAlgorithmInfo() {
     const engine::WorldConfig& w = run.world;
     std::vector<ParamWarning> remarks;
     if (auto remark = ConnectivityRemark(params.grid, w)) remarks.push_back(*remark);
-    const Lattice probe(params.grid, w.sensing.range_m, GridFrame{w.region.Center()});
-    const size_t needed = probe.VerticesIn(w.region, params.set).size();
+    // the vertices a run sees on average: the agreed grid lands anywhere within a cell
+    size_t needed = 0;
+    for (const GridTableRow& row : CompareGrids(w.region, w.sensing.range_m, params.set, 64)) {
+      if (row.kind == params.grid) needed = static_cast<size_t>(std::lround(row.vertices_mean));
+    }
     if (w.vehicle_count < needed) {
-      remarks.push_back({"vehicles.count",
-                         std::to_string(w.vehicle_count) + " vehicles for about " +
-                             std::to_string(needed) + " " + SetName(params.set) +
-                             " vertices: full coverage needs at least " + std::to_string(needed)});
+      remarks.push_back(
+          {"vehicles.count", std::to_string(w.vehicle_count) + " vehicles for about " +
+                                 std::to_string(needed) + " " + SetName(params.set) +
+                                 " vertices (the mean over grid offsets): full coverage needs at "
+                                 "least " +
+                                 std::to_string(needed)});
     }
     return remarks;
   };

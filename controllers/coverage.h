@@ -46,6 +46,10 @@ struct SpreadParams {
   int agreement_rounds = 3;             ///< consecutive agreed rounds before spreading
   double comm_margin_m = 1.0;           ///< slack on R_c for vehicles not exactly on a vertex, m
   double round_timeout_s = 60.0;        ///< a round ends after this even if some are not there
+  /// messages may be lost (the scenario's comms.loss > 0): senders not heard again are assumed
+  /// to hold, and may claim, what they last said, so a lost claim puts no second newcomer on a
+  /// vertex (slower: a vehicle gone out of range blocks entries near it for a few rounds)
+  bool lossy_links = false;
   GuidanceParams guidance;
 };
 
@@ -229,6 +233,7 @@ class CoverageAlgorithm : public Algorithm {
   int64_t consensus_rounds_ = -1;
   SpreadMeasures last_;
   std::vector<double> intruder_detect_s_;
+  std::vector<double> intruder_entry_s_;  ///< when each intruder came inside, −1 until then
   std::vector<OverlayPoint> overlay_;
 };
 

@@ -420,6 +420,10 @@ Summary SearchAlgorithm::Summarize() const {
   summary.emplace_back("seconds_to_stop", seconds_to_stop_);
   summary.emplace_back("path_length_to_stop_m", path_to_stop_m_);
   summary.emplace_back("rounds_to_find_all", rounds_to_find_all_);
+  // the thesis's steps: search rounds after the common grid (the union stop less consensus)
+  summary.emplace_back("search_steps", rounds_to_find_all_ >= 0 && consensus_rounds_ >= 0
+                                           ? rounds_to_find_all_ - consensus_rounds_
+                                           : int64_t{-1});
   summary.emplace_back("seconds_to_find_all", seconds_to_find_all_);
   summary.emplace_back("first_detect_times_s", first_detect_s_);
   summary.emplace_back("vertices_visited", static_cast<int64_t>(visits_.size()));

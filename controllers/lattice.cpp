@@ -8,6 +8,8 @@
 #include <limits>
 #include <span>
 
+#include "engine/rng.h"
+
 namespace swarm3d::controllers {
 namespace {
 
@@ -366,7 +368,7 @@ double Lattice::VertexSpacing() const {
 }
 
 std::vector<GridTableRow> CompareGrids(const engine::Box& region, double sensing_range_m,
-                                       VertexSet set) {
+                                       VertexSet set, uint32_t offsets, uint64_t seed) {
   const GridFrame frame{region.Center(), 0.0, 0.0};
   std::vector<GridTableRow> rows;
   for (GridKind kind : {GridKind::kTruncatedOctahedron, GridKind::kCube, GridKind::kHexagonalPrism,
@@ -384,6 +386,29 @@ std::vector<GridTableRow> CompareGrids(const engine::Box& region, double sensing
         rows.front().vertices == 0
             ? 0.0
             : static_cast<double>(row.vertices) / static_cast<double>(rows.front().vertices);
+  }
+  if (offsets == 0) return rows;
+  // the same random origins for every grid; sums of counts, squares and ratios to TO
+  engine::Rng rng(seed, 0, engine::StreamKind::kEvaluator, 1);
+  std::vector<double> sum(rows.size(), 0.0), sum2(rows.size(), 0.0), ratio(rows.size(), 0.0);
+  for (uint32_t k = 0; k < offsets; ++k) {
+    const GridFrame origin{rng.InBox(region), 0.0, 0.0};
+    double to_count = 0.0;
+    for (size_t g = 0; g < rows.size(); ++g) {
+      const double count = static_cast<double>(
+          Lattice(rows[g].kind, sensing_range_m, origin).VerticesIn(region, set).size());
+      if (g == 0) to_count = count;
+      sum[g] += count;
+      sum2[g] += count * count;
+      ratio[g] += to_count > 0.0 ? count / to_count : 0.0;
+    }
+  }
+  const double n = offsets;
+  for (size_t g = 0; g < rows.size(); ++g) {
+    rows[g].vertices_mean = sum[g] / n;
+    rows[g].vertices_sd =
+        std::sqrt(std::max(0.0, (sum2[g] - sum[g] * sum[g] / n) / std::max(1.0, n - 1.0)));
+    rows[g].ratio_mean = ratio[g] / n;
   }
   return rows;
 }

@@ -79,10 +79,15 @@ struct GridTableRow {
   double ratio_to_truncated_octahedron = 0.0;  ///< vertices / truncated-octahedral vertices
   double volumetric_quotient = 0.0;
   double required_comm_ratio = 0.0;  ///< R_c/R_s a connected network needs
+  /// over the random offsets (when asked for): vertices' mean and standard deviation, and the
+  /// mean of the per-offset ratio to the truncated octahedron's vertices
+  double vertices_mean = 0.0, vertices_sd = 0.0, ratio_mean = 0.0;
 };
-/// The four grids over region, each axis-aligned with a vertex at the region's centre.
+/// The four grids over region, each axis-aligned with a vertex at the region's centre; with
+/// offsets > 0 also over that many grid origins drawn uniformly in the region (as runs see the
+/// grid: the agreed seed lands anywhere within a cell), the same origins for every grid.
 std::vector<GridTableRow> CompareGrids(const engine::Box& region, double sensing_range_m,
-                                       VertexSet set);
+                                       VertexSet set, uint32_t offsets = 0, uint64_t seed = 1);
 
 std::string_view GridName(GridKind kind);
 /// Parses "truncated_octahedron", "cube", "hexagonal_prism", "rhombic_dodecahedron".

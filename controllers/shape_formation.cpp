@@ -173,6 +173,7 @@ AlgorithmInfo ShapeAlgorithmInfo() {
     ParamSet full = set;
     full.Set("set", std::string("inside"));
     SpreadParams params = SpreadParamsFrom(full);
+    params.lossy_links = run.world.comms.loss > 0.0;
     params.agree_orientation = true;
     const ShapeSpec shape = ShapeFrom(set);
     RequireUsableGrid(params.grid, run);

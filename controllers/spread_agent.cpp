@@ -280,24 +280,22 @@ void SpreadAgent::UpdateHolding(const Observation& o, bool on_target) {
 
 bool SpreadAgent::FollowGradient(const Lattice& lattice,
                                  const std::map<uint64_t, uint16_t>& hops_at) {
-  // the neighbour vertices with the fewest hops to a vacancy (all occupied: a guest may pass)
+  // the neighbour vertices with the fewest hops to a vacancy (all occupied: a guest may pass);
+  // a guest that has heard of no vacancy stays (the counts reach it within a few rounds of one
+  // opening, and a full grid keeps still)
   std::vector<VertexIndex> best;
   uint16_t fewest = kNoVacancy;
-  std::vector<VertexIndex> occupied_targets;
   for (const VertexIndex& u : lattice.Neighbours(vertex_, params_.neighbourhood)) {
     const auto it = hops_at.find(VertexKey(u));
-    if (it == hops_at.end()) continue;
-    if (targets_.count(it->first) != 0) occupied_targets.push_back(u);
+    if (it == hops_at.end() || it->second == kNoVacancy) continue;
     if (it->second < fewest) {
       fewest = it->second;
       best.clear();
     }
-    if (it->second == fewest && fewest != kNoVacancy) best.push_back(u);
+    if (it->second == fewest) best.push_back(u);
   }
-  // none heard of: a random walk over the occupied target vertices around, to hear more
-  const std::vector<VertexIndex>& choices = best.empty() ? occupied_targets : best;
-  if (choices.empty()) return false;
-  vertex_ = choices[rng_.UniformInt(choices.size())];
+  if (best.empty()) return false;
+  vertex_ = best[rng_.UniformInt(best.size())];
   return true;
 }
 
@@ -370,7 +368,7 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   only_spreading = only_spreading && senders_spreading;
   // a sender not heard this round (a lost message) still holds what it last said it held
   for (const Heard& h : heard_) {
-    if (h.round != now) occupied.insert(h.vertex);
+    if (params_.lossy_links && h.round != now) occupied.insert(h.vertex);
   }
   std::sort(known_claims_.begin(), known_claims_.end(),
             [](const SpreadClaim& a, const SpreadClaim& b) {
@@ -397,7 +395,8 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
       enter = std::tie(claim_.ticket, claim_.from) < std::tie(c.ticket, c.from);
     }
     const VertexIndex u = VertexFromKey(claim_.vertex);
-    enter = enter && RivalsHeard(lattice, u, !claim_.direct) && KnownRivalsHeard(lattice, u, now);
+    enter = enter && RivalsHeard(lattice, u, !claim_.direct) &&
+            (!params_.lossy_links || KnownRivalsHeard(lattice, u, now));
     has_claim_ = false;
     if (enter) {
       left = vertex_;

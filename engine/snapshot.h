@@ -18,6 +18,8 @@ struct TargetState {
   TargetKind kind = TargetKind::kStatic;
   Vec3 position_m;
   bool inside = true;               ///< intruders start outside the region
+  bool active = true;               ///< false: an intruder waiting outside (not moving, unseen)
+  double entry_time_s = -1;         ///< intruders: when it first came inside, −1 until then
   bool found = false;
   double first_detect_time_s = -1;  ///< −1 while not found
   uint64_t first_detect_round = 0;

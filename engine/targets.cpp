@@ -42,7 +42,8 @@ Targets::Targets(const TargetsConfig& config, const Box& region, uint64_t seed, 
       add(TargetKind::kStatic, region_.Clamp(c + Vec3{dx, dy, dz}));
     }
   } else {
-    for (uint32_t k = 0; k < config.static_count; ++k) add(TargetKind::kStatic, rng_.InBox(region_));
+    for (uint32_t k = 0; k < config.static_count; ++k)
+      add(TargetKind::kStatic, rng_.InBox(region_));
   }
 
   // moving targets start uniform in M with a first step drawn
@@ -66,6 +67,7 @@ Targets::Targets(const TargetsConfig& config, const Box& region, uint64_t seed, 
     p = {axis == 0 ? v : p.x, axis == 1 ? v : p.y, axis == 2 ? v : p.z};
     const Vec3 aim = rng_.InBox(region_);
     add(TargetKind::kIntruder, p);
+    states_.back().active = !config.intruders_wait;
     legs_.back().direction = Normalized(aim - p);
     legs_.back().speed_m_s = config.intruder_speed_m_s;
   }
@@ -95,15 +97,22 @@ void Targets::DrawStep(TargetState& target, Leg& leg) {
   leg.remaining_m = Distance(aim, target.position_m);
 }
 
-void Targets::Move(double dt_s) {
+void Targets::ReleaseIntruders() {
+  for (TargetState& t : states_) {
+    if (t.kind == TargetKind::kIntruder) t.active = true;
+  }
+}
+
+void Targets::Move(double dt_s, double end_time_s) {
   for (size_t k = 0; k < states_.size(); ++k) {
     TargetState& t = states_[k];
     Leg& leg = legs_[k];
-    if (t.kind == TargetKind::kStatic) continue;
+    if (t.kind == TargetKind::kStatic || !t.active) continue;
     double travel_m = leg.speed_m_s * dt_s;
     if (t.kind == TargetKind::kIntruder) {
       t.position_m += leg.direction * travel_m;
       t.inside = region_.Contains(t.position_m);
+      if (t.inside && t.entry_time_s < 0.0) t.entry_time_s = end_time_s;
       continue;
     }
     // a moving target walks its legs, drawing the next one when a step is used up

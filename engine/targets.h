@@ -19,8 +19,10 @@ class Targets {
   /// then moving, then intruders.
   Targets(const TargetsConfig& config, const Box& region, uint64_t seed, uint64_t trial);
 
-  /// Advances moving targets and intruders by dt_s.
-  void Move(double dt_s);
+  /// Advances moving targets and active intruders by dt_s, to end_time_s.
+  void Move(double dt_s, double end_time_s);
+  /// Sets waiting intruders on their way.
+  void ReleaseIntruders();
 
   std::span<const TargetState> states() const { return states_; }
   std::span<TargetState> states() { return states_; }

@@ -72,7 +72,7 @@ struct World::Impl {
   void DetectTargets(double time_s, uint64_t round);
   void DetectContacts();
   void DetectWallContacts();
-  void MoveTargets();
+  void MoveTargets(double end_time_s);
   void Record();
 
   void Fail(uint32_t i);
@@ -380,7 +380,7 @@ void World::Impl::DetectTargets(double time_s, uint64_t round) {
     const Vec3 p = positions[i];
     if (use_grid) {
       target_grid.ForEachWithin(p, rs, [&](uint32_t k, double) {
-        sightings.push_back({TargetId{k}, target_positions[k]});
+        if (states[k].active) sightings.push_back({TargetId{k}, target_positions[k]});
       });
       std::sort(sightings.begin() + static_cast<std::ptrdiff_t>(begin), sightings.end(),
                 [](const auto& a, const auto& b) { return a.id < b.id; });
@@ -395,7 +395,7 @@ void World::Impl::DetectTargets(double time_s, uint64_t round) {
         d2[k] = dx * dx + dy * dy + dz * dz;
       }
       for (uint32_t k = 0; k < count; ++k) {
-        if (d2[k] <= rs2) {
+        if (d2[k] <= rs2 && states[k].active) {
           sightings.push_back({TargetId{k}, target_positions[k]});
         }
       }
@@ -468,7 +468,7 @@ void World::Impl::DetectWallContacts() {
   }
 }
 
-void World::Impl::MoveTargets() { targets.Move(config.dt_s); }
+void World::Impl::MoveTargets(double end_time_s) { targets.Move(config.dt_s, end_time_s); }
 
 void World::Impl::Record() {
   bool all_at_goal = true;
@@ -503,7 +503,7 @@ void World::Tick(std::span<Agent* const> agents) {
   w.ReadBack();
   w.DetectTargets(end_time_s, round);
   w.DetectContacts();
-  w.MoveTargets();
+  w.MoveTargets(end_time_s);
   w.Record();
 }
 
@@ -515,6 +515,11 @@ bool World::round_ended() const { return impl_->clock.round_ended(); }
 bool World::all_done() const { return impl_->all_done; }
 uint32_t World::live_count() const { return impl_->live; }
 const WorldConfig& World::config() const { return impl_->config; }
+
+void World::ReleaseIntruders() {
+  impl_->targets.ReleaseIntruders();
+  impl_->snapshot.targets.assign(impl_->targets.states().begin(), impl_->targets.states().end());
+}
 
 uint64_t World::StateHash() const {
   const Snapshot& s = impl_->snapshot;

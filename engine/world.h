@@ -40,6 +40,8 @@ class World {
   /// Live (not failed) vehicles.
   uint32_t live_count() const;
   const WorldConfig& config() const;
+  /// Sets intruders that wait outside (TargetsConfig::intruders_wait) on their way.
+  void ReleaseIntruders();
 
   /// Digest of the full state (positions, headings, speeds, targets,
   /// time), for determinism tests: equal runs give equal hashes.

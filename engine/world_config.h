@@ -66,6 +66,8 @@ struct TargetsConfig {
 
   uint32_t intruder_count = 0;
   double intruder_speed_m_s = 1.0;  ///< straight line from outside through the region
+  /// intruders wait outside, neither moving nor seen, until World::ReleaseIntruders()
+  bool intruders_wait = false;
 };
 
 /// Everything the engine needs to build a World.

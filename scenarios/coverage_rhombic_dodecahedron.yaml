@@ -1,22 +1,26 @@
-# Complete sensing coverage (thesis ch. 2) on the rhombic-dodecahedral grid: 180 quadrotors placed at random
+# Complete sensing coverage (thesis ch. 2) on the rhombic-dodecahedral grid: 175 quadrotors placed at random
 # agree on a common grid by consensus (eqs. cons1, cons2), then spread into vacant neighbour
 # vertices (eq. "random coverage") until every vertex inside the region is occupied.
-# The region's volume holds on average 100 truncated-octahedral cells (V / cell volume), as in
-# the thesis's Table comp1 (TO 100 / cube 172 / hexagonal prism 140 / rhombic dodecahedron 142
-# vertices; 17 / 28 / 23 / 22 steps): compare those steps with the summary's spreading_steps
-# (rounds after consensus). The rule is exclusive (one newcomer per vertex per round, a claim
-# flown in the round after it is made); --set algorithm.rule=gradient sends spare vehicles down
-# hop counts to the vacancies, --set algorithm.rule=literal runs the thesis's rule as written.
+# The region (80 x 80 x 45 m) is Table comp1's setting as near as a box gets: over random grid
+# offsets (`swarm3d grids --region 80,80,45 --rs 10 --offsets 300`) it holds on average 100.7
+# truncated-octahedral, 189.3 cubic, 146.3 hexagonal-prism and 145.9 rhombic-dodecahedral
+# vertices, ratios to TO of 1.89 / 1.46 / 1.45 against the thesis's 1.72 / 1.40 / 1.42 (TO 100 /
+# cube 172 / hexagonal prism 140 / rhombic dodecahedron 142 vertices; 17 / 28 / 23 / 22 steps).
+# Every grid gets 1.2 vehicles per mean vertex. Compare the thesis's steps with the summary's
+# spreading_steps (rounds after consensus). The rule is exclusive (one newcomer per vertex per
+# round, a claim flown in the round after it is made); --set algorithm.rule=gradient sends spare
+# vehicles down hop counts to the vacancies, --set algorithm.rule=literal runs the thesis's rule
+# as written.
 # Run it:  swarm3d run scenarios/coverage_rhombic_dodecahedron.yaml --frames
 name: coverage_rhombic_dodecahedron
 seed: 1
 dt: 0.01
 
 region:
-  size: [66, 66, 66]     # m: 287,000 m^3, about 100 truncated-octahedral cells of R_s = 10 m
+  size: [80, 80, 45]     # m: about 100 truncated-octahedral vertices inside (R_s = 10 m)
 
 vehicles:
-  count: 180
+  count: 175              # 1.2 x the 145.9 vertices the grid has on average
   profile: quadrotor     # hovers (v_min = 0), v_max = 5 m/s
   placement:
     kind: uniform
@@ -39,8 +43,8 @@ stop:
   max_rounds: 2000
   max_seconds: 20000
 
-# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials:
-# 9 filled the grid (rounds_to_full 46-369); one reached 99.4 % in 2 000 rounds. Trial 0 fills it.
+# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials of this
+# setting: 9 filled the grid (rounds_to_full 176-298); one reached 99.4 % in 2 000 rounds.
 expect:
   success: true
   occupancy: {min: 1}

@@ -1,8 +1,10 @@
 # Intruder detection (thesis ch. 2): 150 quadrotors cover the region on the truncated-octahedral
 # grid (as coverage_truncated_octahedron.yaml, but with the covering vertex set, so no point of
 # the region is left farther than R_s from a vertex) while 4 intruders fly in from outside on
-# straight lines. The summary lists when each intruder was first detected
-# (intruder_first_detect_s, -1 if never); the run ends once coverage is full and all are seen.
+# straight lines once the coverage is full (targets.intruders.enter: after_coverage). The summary
+# lists when each intruder came inside (intruder_entry_s), when it was first detected
+# (intruder_first_detect_s) and the time between (intruder_detect_delay_s; -1 if never); the run
+# ends once coverage is full and all are seen.
 # The rule is gradient: with 150 vehicles for about 142 covering vertices there are few spare
 # vehicles, and the random rule's end game (the last vacancies far from them) crawls past 4 000
 # rounds; the gradient rule sends the spare vehicles down hop counts to the vacancies.
@@ -31,6 +33,7 @@ targets:
   intruders:
     count: 4
     speed: 0.3           # m/s, straight through the region
+    enter: after_coverage  # they set off from outside once every vertex is held
 
 algorithm:
   name: coverage

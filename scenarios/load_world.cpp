@@ -279,9 +279,13 @@ void LoadTargets(const Section& root, engine::WorldConfig& world) {
   t.moving_step_mean_m = mv.Number("step_mean", 10.0, Positive());
   t.moving_step_sd_m = mv.Number("step_sd", 3.0, NonNegative());
 
-  const Section in = s.Child("intruders", {"count", "speed"});
+  const Section in = s.Child("intruders", {"count", "speed", "enter"});
   t.intruder_count = static_cast<uint32_t>(in.Count("count", 0, 0, kMaxTargets));
   t.intruder_speed_m_s = in.Number("speed", 1.0, Positive());
+  // after_coverage: they wait outside until the coverage is full (thesis ch. 2: the covering
+  // network detects what enters it)
+  t.intruders_wait = in.Choice("enter", "at_start", {"at_start", "after_coverage"}) ==
+                     "after_coverage";
 }
 
 }  // namespace

@@ -46,6 +46,8 @@
 //   targets.moving.speed                  number > 0 m/s               1
 //   targets.moving.step_mean, .step_sd    number > 0 / >= 0 m          10 / 3
 //   targets.intruders.count, .speed       integer >= 0 / number > 0    0 / 1
+//   targets.intruders.enter               at_start | after_coverage    at_start
+//                                         (after_coverage: coverage and shape only)
 //   algorithm.name                        a registered algorithm       rendezvous
 //   algorithm.<param>                     per the algorithm's schema (`swarm3d algorithms`)
 //   stop.max_rounds                       integer >= 1                 1000
@@ -222,6 +224,10 @@ void LoadAlgorithm(const Section& root, const YAML::Node& doc,
   const Section s = root.Child("algorithm", allowed);
 
   scenario.algorithm.name = name;
+  if (scenario.world.targets.intruders_wait && name != "coverage" && name != "shape") {
+    FailAtPath(ctx, doc, "targets.intruders.enter",
+               "after_coverage needs a coverage or shape algorithm (this one is " + name + ")");
+  }
   scenario.algorithm.params = controllers::DefaultParams(info->params);
   for (const auto& spec : info->params) {
     if (s.Has(spec.key)) scenario.algorithm.params.Set(spec.key, LoadParam(s, spec));

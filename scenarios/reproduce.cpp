@@ -48,6 +48,7 @@ struct Experiment {
   std::string title;
   std::string claim;  ///< what the thesis says, one paragraph
   std::string rounds_key, seconds_key;
+  std::string rounds_header = "rounds";  ///< what the rounds column counts (thesis-step columns)
   std::string extra_key, extra_header;  ///< one more metric column (may be empty)
   std::vector<Row> rows;
   std::function<std::string(const std::vector<RowResult>&)> remark;
@@ -112,13 +113,13 @@ std::string RankingRemark(const std::vector<RowResult>& rows) {
   const std::string by_seconds = Ranking(rows, &RowResult::seconds);
   std::string text;
   if (!thesis.empty()) text += "Thesis order (fewest steps first): " + thesis + ". ";
-  text += "Ours by rounds: " + by_rounds + "; by simulated seconds: " + by_seconds + ". ";
+  text += "Ours by steps: " + by_rounds + "; by simulated seconds: " + by_seconds + ". ";
   if (!thesis.empty()) {
-    text += by_rounds == thesis ? "The order by rounds matches the thesis. "
-                                : "The order by rounds differs from the thesis. ";
+    text += by_rounds == thesis ? "The order by steps matches the thesis. "
+                                : "The order by steps differs from the thesis. ";
   }
   if (by_rounds != by_seconds) {
-    text += "Ranking by seconds differs from ranking by rounds: a round is one move of every "
+    text += "Ranking by seconds differs from ranking by steps: a step is one move of every "
             "vehicle, and moves differ in length (a long jump is one round but many seconds). ";
   }
   return text;
@@ -131,11 +132,14 @@ std::string RatioRemark(const std::vector<RowResult>& rows) {
     text += r.row.label + " " + Fmt(r.rounds.mean / r.row.thesis, 2) + "×; ";
   }
   if (text.empty()) return "";
-  return "Our mean rounds relative to the thesis's steps: " + text +
-         "rounds count what the thesis's steps count, so a ratio far from 1 is a difference in "
-         "behaviour, not in units: it comes from choices the thesis leaves open (the spreading "
-         "rule, the neighbourhood, detection along the path, step-length parameters, region size; "
-         "DESIGN.md), and the thesis gives its figures without a spread. ";
+  return "Our mean steps relative to the thesis's: " + text +
+         "both count moves of every sensor after the common grid is built (our consensus rounds "
+         "and, for coverage, the one round a first claim waits for its answer are not moves the "
+         "thesis counts: a claim is flown in the round after it is made, and the next claim is "
+         "made in that same round). A ratio far from 1 is then a difference in behaviour: it "
+         "comes from choices the thesis leaves open (the spreading rule, the neighbourhood, "
+         "detection along the path, step-length parameters, region size; DESIGN.md), and the "
+         "thesis gives its figures without a spread. ";
 }
 
 // a search experiment: rounds and seconds to the agents' stop, one more column (default: was
@@ -147,8 +151,11 @@ Experiment SearchExperiment(std::string id, std::string title, std::string claim
   x.id = std::move(id);
   x.title = std::move(title);
   x.claim = std::move(claim);
-  x.rounds_key = "rounds_to_stop";
-  x.seconds_key = "seconds_to_stop";
+  // the thesis stops a search when every target has been seen by some sensor (the union), and
+  // counts the steps of the search itself, after the common grid
+  x.rounds_key = "search_steps";
+  x.rounds_header = "search steps (rounds after consensus to the last first sighting)";
+  x.seconds_key = "seconds_to_find_all";
   x.extra_key = std::move(extra_key);
   x.extra_header = std::move(extra_header);
   return x;
@@ -162,7 +169,8 @@ std::vector<Experiment> Experiments() {
     x.title = "Complete sensing coverage on four grids (ch. 2, Table comp1)";
     x.claim = "100 sensors; vertices / steps to full coverage: truncated octahedron 100 / 17, cube "
               "172 / 28, hexagonal prism 140 / 23, rhombic dodecahedron 142 / 22.";
-    x.rounds_key = "rounds_to_full";
+    x.rounds_key = "spreading_steps";
+    x.rounds_header = "spreading steps (rounds after consensus to full coverage)";
     x.seconds_key = "seconds_to_full";
     x.extra_key = "occupancy";
     x.extra_header = "final occupancy";
@@ -183,9 +191,9 @@ std::vector<Experiment> Experiments() {
       const RowResult& cube = rows[1];
       if (to.rounds.n == 0 || cube.rounds.n == 0) return std::string("Not enough finished trials to compare. ");
       return "Truncated octahedral search is " + Fmt(100.0 * (1.0 - to.rounds.mean / cube.rounds.mean), 3) +
-             " % shorter than cubic in rounds and " + Fmt(100.0 * (1.0 - to.seconds.mean / cube.seconds.mean), 3) +
+             " % shorter than cubic in search steps and " + Fmt(100.0 * (1.0 - to.seconds.mean / cube.seconds.mean), 3) +
              " % in seconds (negative: longer; thesis: about 28 % shorter). A TO step is longer than a "
-             "cube step, so seconds favour TO less than rounds do. The advantage depends on the "
+             "cube step, so seconds favour TO less than steps do. The advantage depends on the "
              "neighbourhood rule (DESIGN.md: between about 20 % and 40 %) and the spread over trials "
              "is large; the scenarios name the rule they use. ";
     };
@@ -205,8 +213,8 @@ std::vector<Experiment> Experiments() {
       }
       return std::string(falling ? "Search time falls with every added group of vehicles. "
                                  : "Search time does not fall monotonically over these cases. ") +
-             "Rounds per vehicle added: 1→2 saves " + Fmt(rows[0].rounds.mean - rows[1].rounds.mean) +
-             ", 8→14 saves " + Fmt(rows[2].rounds.mean - rows[3].rounds.mean) + " rounds. ";
+             "Steps saved per vehicle group added: 1→2 saves " + Fmt(rows[0].rounds.mean - rows[1].rounds.mean) +
+             ", 8→14 saves " + Fmt(rows[2].rounds.mean - rows[3].rounds.mean) + " steps. ";
     };
     x.plot = "vs_vehicles";
     e.push_back(x);
@@ -260,7 +268,7 @@ std::vector<Experiment> Experiments() {
       if (best->row.series == "grid Lévy") ++wins;
       text += Fmt(x) + ": " + best->row.series + "; ";
     }
-    return "Fastest method by rounds at each point — " + text + "grid Lévy fastest at " +
+    return "Fastest method by steps at each point — " + text + "grid Lévy fastest at " +
            std::to_string(wins) + " of " + std::to_string(by_x.size()) +
            " points (the thesis: grid Lévy fastest at every point). ";
   };
@@ -305,7 +313,7 @@ std::vector<Experiment> Experiments() {
     x.remark = [](const std::vector<RowResult>& rows) {
       const bool grid_wins = rows[0].rounds.n > 0 && rows[1].rounds.n > 0 && rows[0].rounds.mean < rows[1].rounds.mean;
       const bool grid_wins_s = rows[0].seconds.n > 0 && rows[1].seconds.n > 0 && rows[0].seconds.mean < rows[1].seconds.mean;
-      return std::string("Grid Lévy ") + (grid_wins ? "beats" : "does not beat") + " Lévy by rounds and " +
+      return std::string("Grid Lévy ") + (grid_wins ? "beats" : "does not beat") + " Lévy by steps and " +
              (grid_wins_s ? "beats" : "does not beat") + " it by seconds. " + RatioRemark({rows[0]});
     };
     e.push_back(x);
@@ -490,7 +498,8 @@ std::string RunReproduce(const ReproduceSpec& spec) {
 
     md += "## " + x.title + "\n\n**Thesis:** " + x.claim + "\n\n";
     if (x.id == "coverage") md += GridTable(spec.scenario_dir);
-    md += "| case | scenario | thesis | rounds | seconds | " + x.extra_header + " | success | trials |\n";
+    md += "| case | scenario | thesis | " + x.rounds_header + " | seconds | " + x.extra_header +
+          " | success | trials |\n";
     md += "|---|---|---|---|---|---|---|---|\n";
     json.Key(x.id);
     json.BeginArray();

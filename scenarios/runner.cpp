@@ -237,6 +237,11 @@ struct ScenarioRun::Impl {
     const engine::Snapshot& snapshot = world.snapshot();
     algorithm->EndTick(snapshot, agents);
     if (world.round_ended()) RecordRound(snapshot);
+    // intruders that wait for full coverage set off in the round after it is reached
+    if (intruders_waiting && world.round_ended() && algorithm->Success()) {
+      world.ReleaseIntruders();
+      intruders_waiting = false;
+    }
     if (frames.active() &&
         frames.Due(world.tick(), world.round_ended(), world.rounds_completed())) {
       frames.Capture(snapshot, *algorithm);
@@ -323,6 +328,7 @@ struct ScenarioRun::Impl {
   // hopeless (a livelock, a network cut in two, a loss rate the rule cannot work through)
   double best_progress = std::numeric_limits<double>::quiet_NaN();
   double best_progress_at_s = 0.0;
+  bool intruders_waiting = scenario.world.targets.intruders_wait;
   std::string stop_reason;
   bool finished = false;
 };

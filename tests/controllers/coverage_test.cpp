@@ -190,7 +190,9 @@ TEST(CoverageTest, RemarksOnRangeAndVehicleCount) {
   EXPECT_NE(remarks.find("comms.range: R_c/R_s = 1.5 is below the 1.789"), std::string::npos)
       << remarks;
   EXPECT_NE(remarks.find("vehicles.count: 10 vehicles for about"), std::string::npos) << remarks;
-  EXPECT_NE(remarks.find("needs at least"), std::string::npos) << remarks;
+  EXPECT_NE(remarks.find("(the mean over grid offsets): full coverage needs at least"),
+            std::string::npos)
+      << remarks;
   // enough range and vehicles: nothing to say
   run.world.comms.range_m = 40.0;
   run.world.vehicle_count = 1000;
@@ -230,6 +232,34 @@ TEST(CoverageTest, EndToEndEveryVertexHeldByOneVehicle) {
   EXPECT_EQ(std::get<double>(summary.at("occupancy")), 1.0);
   EXPECT_EQ(std::get<int64_t>(summary.at("shared_vehicles")), 0);
   EXPECT_GT(std::get<double>(summary.at("seconds_to_full")), 0.0);
+}
+
+TEST(CoverageTest, IntrudersWaitingForFullCoverageSetOffOnceItIsReached) {
+  const std::string yaml =
+      "name: intruders_after\nseed: 2\nregion: {size: [40, 40, 40]}\n"
+      "vehicles: {count: 60, profile: quadrotor, placement: {kind: uniform, min_spacing: 2}}\n"
+      "comms: {range: 40}\nsensing: {range: 10}\n"
+      "targets: {intruders: {count: 3, speed: 1, enter: after_coverage}}\n"
+      "algorithm: {name: coverage, grid: truncated_octahedron, set: inside, rule: gradient}\n"
+      "stop: {max_rounds: 400, max_seconds: 3000}\n";
+  const scenarios::Scenario scenario = scenarios::LoadScenarioString(yaml, "i.yaml", {});
+  const scenarios::RunResult result = scenarios::RunScenario(scenario);
+  ASSERT_TRUE(result.success) << result.stop_reason;
+  std::map<std::string, SummaryValue> summary(result.summary.begin(), result.summary.end());
+  const double full_s = std::get<double>(summary.at("seconds_to_full"));
+  const auto seen = std::get<std::vector<double>>(summary.at("intruder_first_detect_s"));
+  const auto entered = std::get<std::vector<double>>(summary.at("intruder_entry_s"));
+  const auto delay = std::get<std::vector<double>>(summary.at("intruder_detect_delay_s"));
+  ASSERT_EQ(seen.size(), 3u);
+  ASSERT_EQ(entered.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    // nothing of them before the coverage was full; each is seen within a few metres of the
+    // wall (the inside vertex set leaves a thin gap there)
+    EXPECT_GE(seen[k], full_s) << k;
+    EXPECT_GT(entered[k], full_s) << k;
+    EXPECT_GE(delay[k], 0.0) << k;
+    EXPECT_LT(delay[k], 20.0) << k;
+  }
 }
 
 }  // namespace

@@ -265,6 +265,24 @@ TEST(LatticeTest, CompareGridsOrdersByVolumetricQuotient) {
   EXPECT_DOUBLE_EQ(rows[0].ratio_to_truncated_octahedron, 1.0);
   for (size_t g = 1; g < 4; ++g) EXPECT_GT(rows[g].vertices, rows[0].vertices);
   EXPECT_GT(rows[1].vertices, rows[2].vertices);  // cube needs the most
+  EXPECT_EQ(rows[1].vertices_mean, 0.0);          // no offsets asked for
+}
+
+TEST(LatticeTest, CompareGridsOverRandomOffsetsAveragesWhatRunsSee) {
+  // 80 x 80 x 45 m, R_s = 10 m: about 100 truncated-octahedral vertices inside; the ratios over
+  // random grid origins come near the volumetric quotients' (cube/TO 1.86, HP and RD 1.43)
+  const Box region{{0, 0, 0}, {80, 80, 45}};
+  const auto rows = CompareGrids(region, 10.0, VertexSet::kInside, 400);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_NEAR(rows[0].vertices_mean, 100.0, 5.0);
+  EXPECT_GT(rows[0].vertices_sd, 0.0);  // the count depends on where the grid lands
+  EXPECT_DOUBLE_EQ(rows[0].ratio_mean, 1.0);
+  EXPECT_NEAR(rows[1].ratio_mean, 1.86, 0.1);
+  EXPECT_NEAR(rows[2].ratio_mean, 1.43, 0.1);
+  EXPECT_NEAR(rows[3].ratio_mean, 1.43, 0.1);
+  // the same origins every time
+  EXPECT_EQ(CompareGrids(region, 10.0, VertexSet::kInside, 400)[1].vertices_mean,
+            rows[1].vertices_mean);
 }
 
 }  // namespace

@@ -128,6 +128,7 @@ inline SpreadOutcome Spread(SpreadRule rule, uint32_t n, uint64_t seed, int max_
   const Box region = kSpreadRegion;
   SpreadParams params;
   params.rule = rule;
+  params.lossy_links = loss > 0.0;
   Harness h(params, RegionTargets(VertexSet::kInside), n, region, 10.0, rc_m, seed);
   h.loss = loss;
   SpreadOutcome out;

@@ -43,9 +43,11 @@ TEST(Targets, ClusteredTargetsGatherAroundFewCentres) {
     for (uint32_t k = cluster; k < 300; k += 3, ++n) mean += t.states()[k].position_m;
     mean = mean / n;
     double var = 0;
-    for (uint32_t k = cluster; k < 300; k += 3) var += SquaredNorm(t.states()[k].position_m - mean) / n;
+    for (uint32_t k = cluster; k < 300; k += 3)
+      var += SquaredNorm(t.states()[k].position_m - mean) / n;
     EXPECT_LT(std::sqrt(var / 3.0), 1.3);  // clamping at a face only shrinks it
-    for (uint32_t k = cluster; k < 300; k += 3) EXPECT_TRUE(kRegion.Contains(t.states()[k].position_m));
+    for (uint32_t k = cluster; k < 300; k += 3)
+      EXPECT_TRUE(kRegion.Contains(t.states()[k].position_m));
   }
 }
 
@@ -72,7 +74,7 @@ TEST(Targets, MovingTargetsStayInsideChangeHeadingAndKeepTheirSpeed) {
   for (int k = 0; k < 6; ++k) last[k] = t.states()[k].position_m;
   const int ticks = 20000;  // 400 m of travel each: about 40 steps
   for (int tick = 0; tick < ticks; ++tick) {
-    t.Move(dt);
+    t.Move(dt, (tick + 1) * dt);
     for (int k = 0; k < 6; ++k) {
       const TargetState& s = t.states()[k];
       ASSERT_TRUE(kRegion.Contains(s.position_m)) << "target " << k << " tick " << tick;
@@ -107,13 +109,44 @@ TEST(Targets, IntrudersStartOutsideAndFlyIntoTheRegion) {
     start[k] = s.position_m;
   }
   // 80 m of straight flight is enough to enter from any face
+  std::vector<double> entered_at(20, -1.0);
   for (int tick = 0; tick < 1600; ++tick) {
-    t.Move(0.01);
-    for (int k = 0; k < 20; ++k) entered[k] = entered[k] || t.states()[k].inside;
+    t.Move(0.01, (tick + 1) * 0.01);
+    for (int k = 0; k < 20; ++k) {
+      if (!entered[k] && t.states()[k].inside) entered_at[k] = (tick + 1) * 0.01;
+      entered[k] = entered[k] || t.states()[k].inside;
+    }
   }
   for (int k = 0; k < 20; ++k) {
     EXPECT_TRUE(entered[k]) << k;
     EXPECT_NEAR(Distance(t.states()[k].position_m, start[k]), 80.0, 1e-6);  // straight line
+    EXPECT_DOUBLE_EQ(t.states()[k].entry_time_s, entered_at[k]) << k;
+    EXPECT_GT(entered_at[k], 0.0) << k;  // they start outside
+  }
+}
+
+TEST(Targets, WaitingIntrudersNeitherMoveNorEnterUntilReleased) {
+  TargetsConfig c;
+  c.intruder_count = 3;
+  c.intruder_speed_m_s = 5.0;
+  c.intruders_wait = true;
+  Targets t(c, kRegion, 4, 0);
+  std::vector<Vec3> start;
+  for (const TargetState& s : t.states()) {
+    EXPECT_FALSE(s.active);
+    start.push_back(s.position_m);
+  }
+  for (int tick = 0; tick < 100; ++tick) t.Move(0.01, (tick + 1) * 0.01);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(t.states()[k].position_m, start[k]);
+    EXPECT_EQ(t.states()[k].entry_time_s, -1.0);
+  }
+  t.ReleaseIntruders();
+  for (int tick = 100; tick < 200; ++tick) t.Move(0.01, (tick + 1) * 0.01);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_TRUE(t.states()[k].active);
+    EXPECT_TRUE(t.states()[k].inside);
+    EXPECT_GT(t.states()[k].entry_time_s, 1.0);  // entered after the release at 1 s
   }
 }
 

@@ -152,6 +152,7 @@ render: {enabled: true, size: [640, 480], every_seconds: 0.5, camera: follow, li
   EXPECT_EQ(s.world.targets.layout, engine::TargetsConfig::Layout::kClustered);
   EXPECT_EQ(s.world.targets.static_count, 6u);
   EXPECT_EQ(s.world.targets.intruder_count, 2u);
+  EXPECT_FALSE(s.world.targets.intruders_wait);  // they enter at the start unless told
   EXPECT_EQ(s.stop.max_rounds, 50u);
   EXPECT_EQ(s.output.dir, "/tmp/demo");
   EXPECT_FALSE(s.output.metrics);
@@ -249,6 +250,14 @@ TEST(LoaderErrors, CrossChecks) {
   EXPECT_EQ(ErrorOf("render: {every_rounds: 2, every_seconds: 1}"),
             "scenarios/x.yaml:1: render.every_seconds: set only one of every_rounds and "
             "every_seconds");
+  // intruders that wait for full coverage wait for nothing in a search
+  EXPECT_EQ(ErrorOf("algorithm: {name: grid_search}\ntargets:\n  intruders: {count: 1, enter: "
+                    "after_coverage}\n"),
+            "scenarios/x.yaml:3: targets.intruders.enter: after_coverage needs a coverage or "
+            "shape algorithm (this one is grid_search)");
+  EXPECT_EQ(ErrorOf("targets: {intruders: {count: 1, enter: later}}"),
+            "scenarios/x.yaml:1: targets.intruders.enter: must be at_start or after_coverage "
+            "(got later)");
   EXPECT_EQ(ErrorOf("name: ../escape"),
             "scenarios/x.yaml:1: name: must be letters, digits, '_', '-' or '.' (it names the "
             "output folder) (got ../escape)");
