@@ -8,6 +8,8 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <string>
+#include <utility>
 
 #include "engine/rng.h"
 #include "scenarios/loader.h"
@@ -199,6 +201,13 @@ TEST(CoverageTest, RemarksOnRangeAndVehicleCount) {
   EXPECT_EQ(all(), "");
 }
 
+/// Runs a scenario given as text through the World: success and the summary by key.
+std::pair<bool, std::map<std::string, SummaryValue>> RunText(const std::string& yaml) {
+  const scenarios::Scenario scenario = scenarios::LoadScenarioString(yaml, "text.yaml", {});
+  const scenarios::RunResult result = scenarios::RunScenario(scenario);
+  return {result.success, {result.summary.begin(), result.summary.end()}};
+}
+
 TEST(CoverageTest, EndToEndEveryVertexHeldByOneVehicle) {
   // through the World: vehicles placed in pairs mirrored through the centre and all in range of
   // each other, so the consensus lands on the centre and the vehicles match the vertices exactly
@@ -224,10 +233,8 @@ TEST(CoverageTest, EndToEndEveryVertexHeldByOneVehicle) {
       "]}}\ncomms: {range: 80}\nsensing: {range: 10}\n"
       "algorithm: {name: coverage, grid: truncated_octahedron}\n"
       "stop: {max_rounds: 400, max_seconds: 3000}\n";
-  const scenarios::Scenario scenario = scenarios::LoadScenarioString(yaml, "e2e.yaml", {});
-  const scenarios::RunResult result = scenarios::RunScenario(scenario);
-  EXPECT_TRUE(result.success) << result.stop_reason;
-  std::map<std::string, SummaryValue> summary(result.summary.begin(), result.summary.end());
+  const auto [success, summary] = RunText(yaml);
+  EXPECT_TRUE(success);
   EXPECT_EQ(std::get<int64_t>(summary.at("vertices")), static_cast<int64_t>(n));
   EXPECT_EQ(std::get<double>(summary.at("occupancy")), 1.0);
   EXPECT_EQ(std::get<int64_t>(summary.at("shared_vehicles")), 0);
@@ -242,10 +249,8 @@ TEST(CoverageTest, IntrudersWaitingForFullCoverageSetOffOnceItIsReached) {
       "targets: {intruders: {count: 3, speed: 1, enter: after_coverage}}\n"
       "algorithm: {name: coverage, grid: truncated_octahedron, set: inside, rule: gradient}\n"
       "stop: {max_rounds: 400, max_seconds: 3000}\n";
-  const scenarios::Scenario scenario = scenarios::LoadScenarioString(yaml, "i.yaml", {});
-  const scenarios::RunResult result = scenarios::RunScenario(scenario);
-  ASSERT_TRUE(result.success) << result.stop_reason;
-  std::map<std::string, SummaryValue> summary(result.summary.begin(), result.summary.end());
+  const auto [success, summary] = RunText(yaml);
+  ASSERT_TRUE(success);
   const double full_s = std::get<double>(summary.at("seconds_to_full"));
   const auto seen = std::get<std::vector<double>>(summary.at("intruder_first_detect_s"));
   const auto entered = std::get<std::vector<double>>(summary.at("intruder_entry_s"));
