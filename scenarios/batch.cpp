@@ -129,8 +129,10 @@ bool NumericValue(const controllers::SummaryValue& value, double& out) {
 }
 
 bool IsNeverSentinel(const std::string& key, double value) {
+  // times to an event, and the thesis-step counts up to one (−1: it never happened)
   const bool time_to = key.rfind("rounds_to_", 0) == 0 || key.rfind("seconds_to_", 0) == 0 ||
-                       key.rfind("time_to_", 0) == 0;
+                       key.rfind("time_to_", 0) == 0 || key == "spreading_steps" ||
+                       key == "search_steps" || key == "consensus_rounds";
   return time_to && value < 0.0;
 }
 

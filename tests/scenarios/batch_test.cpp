@@ -105,6 +105,10 @@ TEST(BatchTest, NeverSentinelsAreLeftOutOfStatistics) {
   EXPECT_TRUE(IsNeverSentinel("rounds_to_full", -1));
   EXPECT_TRUE(IsNeverSentinel("time_to_converge_s", -1));
   EXPECT_FALSE(IsNeverSentinel("rounds_to_full", 12));
+  EXPECT_TRUE(IsNeverSentinel("spreading_steps", -1));  // never full: no steps to count
+  EXPECT_TRUE(IsNeverSentinel("search_steps", -1));
+  EXPECT_TRUE(IsNeverSentinel("consensus_rounds", -1));
+  EXPECT_FALSE(IsNeverSentinel("spreading_steps", 0));
   EXPECT_FALSE(IsNeverSentinel("final_spread_m", -1));
   TrialRecord t;
   t.ok = true;
