@@ -132,7 +132,10 @@ class SpreadAgent : public Agent {
   /// Whether a claim on u may be decided now: every sender that could claim u (last heard on,
   /// or claiming, a neighbour vertex of u within R_c) was heard again this round, so a lost
   /// message cannot have hidden a rival's claim.
-  bool KnownRivalsHeard(const Lattice& lattice, const VertexIndex& u, uint64_t now) const;
+  /// `told` is the round whose messages carry the rivals' claims: the deciding round for a
+  /// direct claim, the one after the claim for a relayed one.
+  bool KnownRivalsHeard(const Lattice& lattice, const VertexIndex& u, uint64_t now,
+                        uint64_t told) const;
   /// Gradient rule: keeps one holder per target vertex (the lowest id; a second one, met
   /// through a lost claim, becomes a guest), and makes a guest alone there its holder.
   void UpdateHolding(const Observation& o, bool on_target);
@@ -161,7 +164,13 @@ class SpreadAgent : public Agent {
   bool has_claim_ = false;
   SpreadClaim claim_;
   bool holder_ = false;   ///< gradient rule: holds its target vertex (else a guest there)
-  bool demoted_ = false;  ///< gradient rule: stopped holding this round (claims from the next)
+  /// gradient rule: rounds left before a holder that became a guest may claim (its neighbours
+  /// must first hear, or forget, that it no longer only holds)
+  uint64_t demoted_rounds_ = 0;
+  /// every claim any vehicle can make is decided directly (R_c − margin covers two neighbour
+  /// distances): only then may a vehicle claim again in the round it wins, from where it is not
+  /// yet, without missing a rival's pending relayed claim
+  bool all_direct_ = false;
   /// senders heard in recent rounds: where they said they are and what they claimed
   struct Heard {
     uint32_t id = 0;
@@ -170,6 +179,7 @@ class SpreadAgent : public Agent {
     bool has_claim = false;
     bool may_claim = true;  ///< gradient rule: a guest (a holder never claims)
     uint64_t round = 0;     ///< the round it was last heard in
+    uint32_t rounds_heard = 0;  ///< bit k: heard in round `round − k`
   };
   std::vector<Heard> heard_;
   std::vector<SpreadClaim> known_claims_;  ///< claims heard (direct and relayed), recent rounds

@@ -38,7 +38,9 @@ void SpreadAgent::Reset(const AgentContext& context) {
   targets_.clear();
   has_claim_ = false;
   claim_ = {};
-  holder_ = demoted_ = false;
+  holder_ = false;
+  demoted_rounds_ = 0;
+  all_direct_ = false;
   heard_.clear();
   known_claims_.clear();
   hearers_.clear();
@@ -136,6 +138,16 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
 
 void SpreadAgent::EnterSpreading(const Observation& o) {
   const Lattice lattice = CurrentLattice();
+  // the grids are vertex-transitive: two neighbours of one vertex are at most this far apart
+  const VertexIndex any = lattice.Nearest(o.self.pose.position_m);
+  const std::vector<VertexIndex> around = lattice.Neighbours(any, params_.neighbourhood);
+  double widest_m = 0.0;
+  for (const VertexIndex& a : around) {
+    for (const VertexIndex& b : around) {
+      widest_m = std::max(widest_m, Distance(lattice.Position(a), lattice.Position(b)));
+    }
+  }
+  all_direct_ = widest_m <= context_.comm_range_m - params_.comm_margin_m;
   const std::vector<VertexIndex> targets = targets_fn_(lattice, context_.region);
   for (const VertexIndex& v : targets) targets_.insert(VertexKey(v));
   if (!params_.agree_orientation || targets.empty()) {
@@ -224,11 +236,13 @@ void SpreadAgent::Remember(VehicleId from, const SpreadMessage& p, uint64_t now)
   it->claimed = p.claim.vertex;
   it->may_claim =
       params_.rule != SpreadRule::kGradient || p.guest || p.stage != SpreadStage::kSpread;
+  const uint64_t since = now - it->round;
+  it->rounds_heard = it->rounds_heard == 0 || since >= 32 ? 1u : (it->rounds_heard << since) | 1u;
   it->round = now;
 }
 
-bool SpreadAgent::KnownRivalsHeard(const Lattice& lattice, const VertexIndex& u,
-                                   uint64_t now) const {
+bool SpreadAgent::KnownRivalsHeard(const Lattice& lattice, const VertexIndex& u, uint64_t now,
+                                   uint64_t told) const {
   // a sender not heard this round may have moved a neighbour step in every round since: it may
   // now hold u, or claim u from next to it, if it was that near when last heard
   const Vec3 u_m = lattice.Position(u);
@@ -237,7 +251,10 @@ bool SpreadAgent::KnownRivalsHeard(const Lattice& lattice, const VertexIndex& u,
     step_m = std::max(step_m, Distance(lattice.Position(q), u_m));
   }
   for (const Heard& h : heard_) {
-    if (h.round == now) continue;                // its claim of last round, if any, is known
+    // heard in the round that carries its claim, if it made one: that claim is known
+    if (h.round >= told && h.round - told < 32 && ((h.rounds_heard >> (h.round - told)) & 1u)) {
+      continue;
+    }
     if (h.vertex == VertexKey(u)) return false;  // it may hold u still
     if (!h.may_claim) continue;
     const double moves = static_cast<double>(now - h.round) + 1.0;
@@ -271,7 +288,7 @@ void SpreadAgent::UpdateHolding(const Observation& o, bool on_target) {
     // two holders of one vertex (a claim lost on the way): the higher id leaves as a guest,
     // claiming from the next round, when its neighbours know it may
     holder_ = !lower_holder;
-    demoted_ = !holder_;
+    if (!holder_) demoted_rounds_ = kHeardRounds + 1;
   } else {
     // a vertex with guests only (its holder failed, or spreading has just begun): the lowest id
     holder_ = !any_holder && !lower_guest;
@@ -315,7 +332,9 @@ uint16_t SpreadAgent::VacancyHops(const Lattice& lattice, const std::set<uint64_
     if (it != hops_at.end() && it->second != kNoVacancy)
       hops = std::min<uint32_t>(hops, it->second + 1u);
   }
-  return static_cast<uint16_t>(std::min<uint32_t>(hops, kNoVacancy - 1u));
+  // a finite count stays below kNoVacancy; none known stays kNoVacancy
+  return hops == kNoVacancy ? kNoVacancy
+                            : static_cast<uint16_t>(std::min<uint32_t>(hops, kNoVacancy - 1u));
 }
 
 void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
@@ -396,7 +415,8 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
     }
     const VertexIndex u = VertexFromKey(claim_.vertex);
     enter = enter && RivalsHeard(lattice, u, !claim_.direct) &&
-            (!params_.lossy_links || KnownRivalsHeard(lattice, u, now));
+            (!params_.lossy_links ||
+             KnownRivalsHeard(lattice, u, now, claim_.direct ? now : claim_.round + 1));
     has_claim_ = false;
     if (enter) {
       left = vertex_;
@@ -414,12 +434,13 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   const Vec3 here_m = lattice.Position(vertex_);
   const bool on_target = targets_.count(VertexKey(vertex_)) != 0;
   const bool gradient = params_.rule == SpreadRule::kGradient;
-  demoted_ = false;
+  if (demoted_rounds_ > 0) --demoted_rounds_;
   if (gradient && !moved) UpdateHolding(o, on_target);
   // the gradient rule's holders stay: vacancies are filled by the guests
   const bool may_choose = params_.rule == SpreadRule::kLiteral
                               ? !moved
-                              : !has_claim_ && !(gradient && (holder_ || demoted_));
+                              : !has_claim_ && !(gradient && (holder_ || demoted_rounds_ > 0)) &&
+                                    !(moved && !all_direct_);
   if (may_choose) {
     std::vector<VertexIndex> choices;
     if (on_target && !gradient) choices.push_back(vertex_);
@@ -451,8 +472,10 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
                                RivalsHeard(lattice, pick, false)};
         }
       }
-    } else if (gradient && FollowGradient(lattice, hops_at)) {
-      // no vacancy next to it: a guest follows the hop counts toward the nearest one heard of
+    } else if (gradient && VacancyHops(lattice, occupied, hops_at) > 1 &&
+               FollowGradient(lattice, hops_at)) {
+      // no vacancy next to it (one it may not claim yet it waits by): a guest follows the hop
+      // counts down toward the nearest one heard of
       moved = true;
     } else if (!on_target && !moved) {
       // off the target set with no vacancy in reach: step to the neighbour off the set nearest
