@@ -215,6 +215,8 @@ Summary CoverageAlgorithm::Summarize() const {
 Overlay CoverageAlgorithm::Draw(const engine::Snapshot&) const {
   Overlay overlay;
   overlay.points = overlay_;
+  overlay.Label(OverlayPoint::Style::kVacant, "vertex vacant");
+  overlay.Label(OverlayPoint::Style::kOccupied, "vertex occupied");
   const double occupancy =
       last_.vertices == 0 ? 0.0 : static_cast<double>(last_.occupied) / last_.vertices;
   char headline[64];

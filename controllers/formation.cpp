@@ -179,7 +179,9 @@ class FormationAlgorithm : public Algorithm {
     }
     live_count_ = static_cast<uint32_t>(live.size());
 
-    // slots to draw, where the agreed state puts them now
+    // slots to draw, where the agreed state puts them now, and each agent's own T_i
+    targets_world_.clear();
+    for (const FormationAgent* a : live) targets_world_.push_back(a->fictitious_target_m());
     slots_world_.clear();
     for (const Vec3& s : config_->slots_m) {
       slots_world_.push_back(centre + frame.ToWorld({s.x + snapshot.time_s * speed, s.y, s.z}));
@@ -249,6 +251,11 @@ class FormationAlgorithm : public Algorithm {
   Overlay Draw(const engine::Snapshot&) const override {
     Overlay overlay;
     for (const Vec3& p : slots_world_) overlay.points.push_back({p, OverlayPoint::Style::kSlot});
+    for (const Vec3& p : targets_world_) {
+      overlay.points.push_back({p, OverlayPoint::Style::kFictitious});
+    }
+    overlay.Label(OverlayPoint::Style::kSlot, "formation slot");
+    overlay.Label(OverlayPoint::Style::kFictitious, "fictitious target T_i (eq. 12)");
     char buf[64];
     std::snprintf(buf, sizeof buf, "error %.2f m", max_error_m_);
     overlay.headline = buf;
@@ -273,6 +280,7 @@ class FormationAlgorithm : public Algorithm {
   uint64_t rounds_seen_ = 0;
   bool row_due_ = true;
   std::vector<Vec3> slots_world_;
+  std::vector<Vec3> targets_world_;  // each live agent's fictitious target T_i
 };
 
 }  // namespace
@@ -438,6 +446,7 @@ Decision FormationAgent::Step(const Observation& observation) {
   const double h = slot.x + observation.time_s * speed_m_s_;
   const double tx = (local.x <= h ? h : local.x) + law_.c0_m;
   const Vec3 d = frame.ToWorld({tx - local.x, slot.y - local.y, slot.z - local.z});
+  fictitious_target_m_ = self.pose.position_m + d;
 
   // eq. 20 speed, eqs. 19 and 21 turn, eqs. 22–23 rates
   const double v = SwitchedSpeed(h - local.x, speed_m_s_, context_.profile.v_min_m_s,

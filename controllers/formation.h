@@ -70,6 +70,8 @@ class FormationAgent : public Agent {
   uint64_t turn_switches() const { return turn_switches_; }
   /// Times the agent changed its slot (eq. 41).
   uint64_t slot_changes() const { return slot_changes_; }
+  /// Where its fictitious target T_i (eqs. 12–15) was at its last step (world, m).
+  const Vec3& fictitious_target_m() const { return fictitious_target_m_; }
   /// World position of slot s at time t by this agent's consensus state.
   Vec3 SlotPosition(uint32_t s, double time_s) const;
 
@@ -83,6 +85,7 @@ class FormationAgent : public Agent {
   Avoidance avoidance_;
   engine::Rng rng_;
   Vec3 centre_m_;
+  Vec3 fictitious_target_m_;
   double yaw_rad_ = 0.0;
   double pitch_rad_ = 0.0;
   double speed_m_s_ = 0.0;

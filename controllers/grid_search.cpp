@@ -439,6 +439,8 @@ Overlay SearchAlgorithm::Draw(const engine::Snapshot&) const {
   for (const Vec3& p : drawn_visited_m_) {
     overlay.points.push_back({p, OverlayPoint::Style::kOccupied});
   }
+  overlay.Label(OverlayPoint::Style::kVacant, "vertex not visited");
+  overlay.Label(OverlayPoint::Style::kOccupied, "vertex visited");
   overlay.headline =
       "targets " + std::to_string(targets_found_) + "/" + std::to_string(targets_total_);
   return overlay;

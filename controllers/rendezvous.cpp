@@ -134,6 +134,7 @@ Summary RendezvousAlgorithm::Summarize() const {
 Overlay RendezvousAlgorithm::Draw(const engine::Snapshot&) const {
   Overlay overlay;
   for (const Vec3& e : estimates_m_) overlay.points.push_back({e, OverlayPoint::Style::kGoal});
+  overlay.Label(OverlayPoint::Style::kGoal, "meeting-point estimate");
   char headline[64];
   std::snprintf(headline, sizeof headline, "spread %.1f m", last_.estimate_spread_m);
   overlay.headline = headline;

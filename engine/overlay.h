@@ -1,6 +1,8 @@
-// What an algorithm hands the renderer to draw: points in world coordinates and a headline.
+// What an algorithm hands the renderer to draw: points in world coordinates, what each kind of
+// point means for this algorithm (the frame's legend), and a headline.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -10,14 +12,25 @@ namespace swarm3d::engine {
 
 /// Things the renderer may draw for an algorithm, in world coordinates.
 struct OverlayPoint {
-  enum class Style { kVacant, kOccupied, kSlot, kGoal };
+  /// How a point is drawn (over everything else): kVacant a small grey dot, kOccupied a teal
+  /// ring and kSlot a violet ring, both visible around a vehicle on them, kGoal a yellow dot,
+  /// kFictitious a small white dot.
+  enum class Style { kVacant, kOccupied, kSlot, kGoal, kFictitious };
+  static constexpr size_t kStyleCount = 5;
   Vec3 position_m;
   Style style = Style::kVacant;
 };
 
 struct Overlay {
   std::vector<OverlayPoint> points;  ///< grid vertices, formation slots, goals
-  std::string headline;              ///< e.g. "occupancy 87.0 %", "targets 2/3"
+  /// What each style means here, by Style index ("vertex visited", "fictitious target"); the
+  /// legend names a style that is drawn by its label ("" = a generic name).
+  std::array<std::string, OverlayPoint::kStyleCount> labels;
+  std::string headline;  ///< e.g. "occupancy 87.0 %", "targets 2/3"
+
+  void Label(OverlayPoint::Style style, std::string text) {
+    labels[static_cast<size_t>(style)] = std::move(text);
+  }
 };
 
 }  // namespace swarm3d::engine

@@ -9,6 +9,7 @@ add_library(swarm3d_render STATIC
   overlay.cpp
   png_writer.cpp
   scene_renderer.cpp
+  shaders.cpp
   video.cpp
 )
 target_link_libraries(swarm3d_render

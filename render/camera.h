@@ -1,9 +1,12 @@
-// Camera maths for the renderer: a look-at camera, its view-projection matrix, and the
-// automatic framing of the region (fixed, orbiting or following the swarm's centre).
+// Camera maths for the renderer: a look-at camera, its view-projection matrix, clip planes that
+// never cut the region, and the framing of a run's frames (fixed, orbiting, or following the
+// swarm smoothly from behind its direction of travel).
 #pragma once
 
 #include <array>
+#include <span>
 
+#include "engine/overlay.h"
 #include "engine/snapshot.h"
 #include "render/render_spec.h"
 
@@ -28,6 +31,9 @@ struct Camera {
   double fov_y_deg = 40.0;  ///< vertical field of view
   double near_m = 0.1;
   double far_m = 1000.0;
+  /// Half-length a vehicle marker is drawn at for this view, m (the renderer sizes every mark by
+  /// it); 0 = a share of the region's diagonal (MarkerSize).
+  double marker_m = 0.0;
 };
 
 /// World-to-view matrix of a camera (right-handed, looking down −z in view space).
@@ -39,8 +45,38 @@ Mat4 ProjectionMatrix(const Camera& camera, double aspect);
 bool ProjectToPixel(const Camera& camera, int width, int height, const Vec3& p_m, double& x_px,
                     double& y_px);
 
-/// The camera a RenderSpec asks for at this snapshot: fixed and orbiting cameras frame the whole
-/// region; the follow camera centres the live vehicles and frames their spread.
-Camera FrameCamera(const RenderSpec& spec, const engine::Snapshot& snapshot);
+/// Sets the near and far planes so that neither cuts the region box nor any point (a sphere of
+/// pad_m): far just beyond the farthest, near at half the nearest depth, or at far/10⁴ when the
+/// camera is inside (24-bit depth keeps ~0.2 m at 3 km from there).
+void FitClipPlanes(Camera& camera, const engine::Box& region, std::span<const Vec3> points,
+                   double pad_m);
+
+/// The cameras of one run's frame sequence. Fixed and orbiting cameras frame the whole region.
+/// The follow camera frames the live vehicles and the overlay's slots, fictitious targets and
+/// goals so that they fill about 75 % of the frame (never beyond 92 %, never a view narrower
+/// than 16 m); it looks from behind and to the side of the swarm's direction of travel, and its
+/// centre, zoom and heading move smoothly between frames (first-order lags over simulated time,
+/// the centre led by the swarm's mean velocity). Deterministic: the same snapshots give the same
+/// cameras.
+class CameraRig {
+ public:
+  explicit CameraRig(const RenderSpec& spec) : spec_(spec) {}
+  /// The camera for the next frame.
+  Camera Next(const engine::Snapshot& snapshot, const engine::Overlay& overlay);
+
+ private:
+  Camera Follow(const engine::Snapshot& snapshot, const engine::Overlay& overlay);
+
+  RenderSpec spec_;
+  bool started_ = false;
+  double time_s_ = 0.0;
+  Vec3 centre_m_;
+  double distance_m_ = 0.0;
+  double azimuth_deg_ = 0.0;
+};
+
+/// The camera of a single frame: the first camera of a fresh CameraRig.
+Camera FrameCamera(const RenderSpec& spec, const engine::Snapshot& snapshot,
+                   const engine::Overlay& overlay = {});
 
 }  // namespace swarm3d::render

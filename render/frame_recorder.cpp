@@ -59,6 +59,7 @@ struct FrameRecorder::Impl {
   TextOverlay title_font;
   TextOverlay body_font;
   TrailHistory trails;
+  CameraRig camera_rig{spec};
   PngWriterQueue writer{4};
   int frames = 0;
   bool finished = false;
@@ -105,7 +106,7 @@ void FrameRecorder::Capture(const engine::Snapshot& snapshot,
   s.trails.Record(snapshot, s.spec.trail_length);
 
   // draw and hand the frame to llvmpipe's threads; it is read back at the next call
-  const Camera camera = FrameCamera(s.spec, snapshot);
+  const Camera camera = s.camera_rig.Next(snapshot, overlay);
   s.renderer.Draw(snapshot, overlay, camera, s.spec, &s.trails);
   s.context.Gl().Flush();
   s.pending_lines.assign(1, InfoLine(snapshot));

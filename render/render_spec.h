@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "engine/vehicle_profile.h"
 
@@ -27,6 +28,9 @@ struct RenderSpec {
   /// which mesh draws the vehicles (UAV for air, AUV for water); the runner copies
   /// world.profile.medium here
   engine::Medium medium = engine::Medium::kAir;
+  /// what the legend calls the vehicles before "UAV"/"AUV" (the runner copies the profile's name
+  /// here, e.g. "fixed_wing"); "" = the medium's word alone
+  std::string vehicle_label;
 };
 
 }  // namespace swarm3d::render

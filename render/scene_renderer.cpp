@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "render/mesh.h"
+#include "render/shaders.h"
 
 namespace swarm3d::render {
 
@@ -18,115 +19,11 @@ constexpr int kLineFloats = 7;    // x y z r g b a
 constexpr int kSphereFloats = 8;  // x y z radius r g b a
 constexpr int kMeshFloats = 10;   // x y z scale yaw pitch r g b a
 
-// sphere shading modes of the impostor program
+// sphere shading modes of the impostor program (kSphereFs)
 constexpr int kSolid = 0;
 constexpr int kShell = 1;
 constexpr int kDisc = 2;
-
-constexpr const char* kLineVs = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec4 a_colour;
-uniform mat4 u_view_proj;
-out vec4 v_colour;
-void main() {
-  v_colour = a_colour;
-  gl_Position = u_view_proj * vec4(a_pos, 1.0);
-}
-)";
-
-constexpr const char* kLineFs = R"(#version 330 core
-in vec4 v_colour;
-out vec4 o_colour;
-void main() { o_colour = v_colour; }
-)";
-
-// camera-facing quads shaded as spheres
-constexpr const char* kSphereVs = R"(#version 330 core
-layout(location = 0) in vec2 a_corner;
-layout(location = 1) in vec4 i_sphere;
-layout(location = 2) in vec4 i_colour;
-uniform mat4 u_view_proj;
-uniform vec3 u_cam_right;
-uniform vec3 u_cam_up;
-uniform float u_proj_y;
-uniform float u_viewport_h;
-uniform float u_min_px;
-out vec2 v_uv;
-out vec4 v_colour;
-void main() {
-  v_uv = a_corner;
-  v_colour = i_colour;
-  // never smaller than u_min_px pixels in radius, so far-off markers stay visible
-  float w = (u_view_proj * vec4(i_sphere.xyz, 1.0)).w;
-  float px_per_m = u_proj_y * 0.5 * u_viewport_h / max(w, 1e-6);
-  float radius = max(i_sphere.w, u_min_px / px_per_m);
-  vec3 p = i_sphere.xyz + (u_cam_right * a_corner.x + u_cam_up * a_corner.y) * radius;
-  gl_Position = u_view_proj * vec4(p, 1.0);
-}
-)";
-
-constexpr const char* kSphereFs = R"(#version 330 core
-in vec2 v_uv;
-in vec4 v_colour;
-uniform int u_mode;
-uniform vec3 u_light_view;
-out vec4 o_colour;
-void main() {
-  float r = length(v_uv);
-  if (r > 1.0) discard;
-  float edge = 1.0 - smoothstep(1.0 - min(fwidth(r), 0.5), 1.0, r);
-  vec3 n = vec3(v_uv, sqrt(max(0.0, 1.0 - r * r)));
-  if (u_mode == 0) {
-    float diffuse = max(dot(n, u_light_view), 0.0);
-    float spec = pow(max(dot(reflect(-u_light_view, n), vec3(0.0, 0.0, 1.0)), 0.0), 24.0);
-    o_colour = vec4(v_colour.rgb * (0.30 + 0.75 * diffuse) + vec3(0.22 * spec), v_colour.a * edge);
-  } else if (u_mode == 1) {
-    float rim = 1.0 - n.z;
-    o_colour = vec4(v_colour.rgb, v_colour.a * (0.30 + 0.70 * rim * rim) * edge);
-  } else {
-    float ring = smoothstep(0.62, 0.78, r);
-    o_colour = vec4(mix(v_colour.rgb, v_colour.rgb * 0.35, ring), v_colour.a * edge);
-  }
-}
-)";
-
-// eq. 2: the nose (model +x) points along c = (cosθ cosψ, cosθ sinψ, −sinθ), so the model is
-// turned by R = Rz(ψ)·Ry(θ), Ry taking x to (cosθ, 0, −sinθ) (positive pitch is nose down)
-constexpr const char* kMeshVs = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec4 i_pos_scale;
-layout(location = 3) in vec2 i_yaw_pitch;
-layout(location = 4) in vec4 i_colour;
-uniform mat4 u_view_proj;
-out vec3 v_normal;
-out vec4 v_colour;
-void main() {
-  float cy = cos(i_yaw_pitch.x), sy = sin(i_yaw_pitch.x);
-  float cp = cos(i_yaw_pitch.y), sp = sin(i_yaw_pitch.y);
-  mat3 ry = mat3(cp, 0.0, -sp, 0.0, 1.0, 0.0, sp, 0.0, cp);
-  mat3 rz = mat3(cy, sy, 0.0, -sy, cy, 0.0, 0.0, 0.0, 1.0);
-  mat3 r = rz * ry;
-  v_normal = r * a_normal;
-  v_colour = i_colour;
-  gl_Position = u_view_proj * vec4(i_pos_scale.xyz + r * (a_pos * i_pos_scale.w), 1.0);
-}
-)";
-
-constexpr const char* kMeshFs = R"(#version 330 core
-in vec3 v_normal;
-in vec4 v_colour;
-uniform vec3 u_light;
-out vec4 o_colour;
-void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  float key = max(dot(n, u_light), 0.0);
-  float fill = max(dot(n, -u_light), 0.0);
-  float sky = 0.5 + 0.5 * n.z;
-  o_colour = vec4(v_colour.rgb * (0.30 + 0.58 * key + 0.22 * fill + 0.12 * sky), v_colour.a);
-}
-)";
+constexpr int kRing = 3;
 
 // the key light, from above and behind the default camera
 const Vec3 kLightDir = engine::Normalized(Vec3{-0.35, -0.55, 0.75});
@@ -155,41 +52,6 @@ void AddSphere(std::vector<float>& out, const Vec3& p, double radius_m, Rgb c, f
   Push(out, c, alpha);
 }
 
-unsigned Compile(const GlApi& gl, GLenum kind, const char* source, const char* name) {
-  const GLuint shader = gl.CreateShader(kind);
-  gl.ShaderSource(shader, 1, &source, nullptr);
-  gl.CompileShader(shader);
-  GLint ok = 0;
-  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    gl.GetShaderInfoLog(shader, sizeof(log), nullptr, log);
-    gl.DeleteShader(shader);
-    throw std::runtime_error(std::string("render: shader ") + name + " does not compile: " + log);
-  }
-  return shader;
-}
-
-unsigned Link(const GlApi& gl, const char* vs, const char* fs, const char* name) {
-  const unsigned v = Compile(gl, GL_VERTEX_SHADER, vs, name);
-  const unsigned f = Compile(gl, GL_FRAGMENT_SHADER, fs, name);
-  const GLuint program = gl.CreateProgram();
-  gl.AttachShader(program, v);
-  gl.AttachShader(program, f);
-  gl.LinkProgram(program);
-  gl.DeleteShader(v);
-  gl.DeleteShader(f);
-  GLint ok = 0;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    gl.GetProgramInfoLog(program, sizeof(log), nullptr, log);
-    gl.DeleteProgram(program);
-    throw std::runtime_error(std::string("render: program ") + name + " does not link: " + log);
-  }
-  return program;
-}
-
 void SetMatrix(const GlApi& gl, unsigned program, const char* name, const Mat4& m) {
   std::array<float, 16> f{};
   for (size_t i = 0; i < 16; ++i) f[i] = static_cast<float>(m.m[i]);
@@ -211,6 +73,22 @@ void FloatAttrib(const GlApi& gl, unsigned index, int size, int stride_floats, i
 }
 
 }  // namespace
+
+Rgb StyleColour(engine::OverlayPoint::Style style) {
+  switch (style) {
+    case engine::OverlayPoint::Style::kVacant:
+      return palette::kVacant;
+    case engine::OverlayPoint::Style::kOccupied:
+      return palette::kOccupied;
+    case engine::OverlayPoint::Style::kSlot:
+      return palette::kSlot;
+    case engine::OverlayPoint::Style::kGoal:
+      return palette::kGoal;
+    case engine::OverlayPoint::Style::kFictitious:
+      return palette::kFictitious;
+  }
+  return palette::kVacant;
+}
 
 struct SceneRenderer::Programs {
   unsigned lines = 0;
@@ -244,42 +122,52 @@ void TrailHistory::Record(const engine::Snapshot& snapshot, int max_points) {
   }
 }
 
-double MarkerSize(const engine::Snapshot& snapshot) {
-  double size_m = 0.018 * engine::Norm(snapshot.region.Size());
+double MarkerSize(const engine::Snapshot& snapshot, double view_marker_m) {
+  double size_m = view_marker_m > 0 ? view_marker_m : 0.018 * engine::Norm(snapshot.region.Size());
   if (snapshot.sensing_range_m > 0) size_m = std::min(size_m, 0.4 * snapshot.sensing_range_m);
   const double n = static_cast<double>(snapshot.vehicles.size());
   if (n > 400) size_m *= std::max(0.3, std::sqrt(400.0 / n));
   return size_m;
 }
 
-std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot,
-                                const engine::Overlay& overlay,
+std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot, const engine::Overlay& overlay,
                                 const RenderSpec& spec) {
   std::vector<LegendEntry> legend;
   bool failed = false;
   for (const auto& v : snapshot.vehicles) failed = failed || !v.alive;
   if (!snapshot.vehicles.empty()) {
-    legend.push_back({palette::kVehicle,
-                      spec.medium == engine::Medium::kWater ? "AUV" : "UAV"});
+    const char* kind = spec.medium == engine::Medium::kWater ? "AUV" : "UAV";
+    std::string name = spec.vehicle_label;  // "fixed_wing" reads "fixed wing UAV"
+    std::replace(name.begin(), name.end(), '_', ' ');
+    legend.push_back({palette::kVehicle, name.empty() ? std::string(kind) : name + " " + kind});
   }
   if (failed) legend.push_back({palette::kFailed, "failed"});
   bool hidden = false, found = false;
-  for (const auto& t : snapshot.targets) (t.found ? found : hidden) = true;
+  for (const auto& t : snapshot.targets) {
+    if (t.inside) (t.found ? found : hidden) = true;
+  }
   if (hidden) legend.push_back({palette::kTargetHidden, "target not found"});
   if (found) legend.push_back({palette::kTargetFound, "target found"});
   if (spec.show_grid) {
-    bool styles[4] = {false, false, false, false};
-    for (const auto& p : overlay.points) styles[static_cast<int>(p.style)] = true;
-    if (styles[0]) legend.push_back({palette::kVacant, "vertex vacant"});
-    if (styles[1]) legend.push_back({palette::kOccupied, "vertex occupied"});
-    if (styles[2]) legend.push_back({palette::kSlot, "formation slot"});
-    if (styles[3]) legend.push_back({palette::kGoal, "goal"});
+    // in Style order, each named by the algorithm when it says what the style means
+    static constexpr const char* kGeneric[engine::OverlayPoint::kStyleCount] = {
+        "vertex vacant", "vertex occupied", "formation slot", "goal", "fictitious target"};
+    std::array<bool, engine::OverlayPoint::kStyleCount> drawn{};
+    for (const auto& p : overlay.points) drawn[static_cast<size_t>(p.style)] = true;
+    for (size_t k = 0; k < drawn.size(); ++k) {
+      if (!drawn[k]) continue;
+      const std::string& label = overlay.labels[k];
+      legend.push_back({StyleColour(static_cast<engine::OverlayPoint::Style>(k)),
+                        label.empty() ? kGeneric[k] : label});
+    }
   }
   return legend;
 }
 
 SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
-    : context_(context), gl_(context.Gl()), programs_(std::make_unique<Programs>()),
+    : context_(context),
+      gl_(context.Gl()),
+      programs_(std::make_unique<Programs>()),
       buffers_(std::make_unique<Buffers>()) {
   context_.MakeCurrent();
   const Mesh uav = LoadObjMesh(AssetPath("uav.obj"));
@@ -287,9 +175,9 @@ SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
   uav_vertices_ = uav.VertexCount();
   auv_vertices_ = auv.VertexCount();
 
-  programs_->lines = Link(gl_, kLineVs, kLineFs, "lines");
-  programs_->spheres = Link(gl_, kSphereVs, kSphereFs, "spheres");
-  programs_->meshes = Link(gl_, kMeshVs, kMeshFs, "meshes");
+  programs_->lines = LinkProgram(gl_, shaders::kLineVs, shaders::kLineFs, "lines");
+  programs_->spheres = LinkProgram(gl_, shaders::kSphereVs, shaders::kSphereFs, "spheres");
+  programs_->meshes = LinkProgram(gl_, shaders::kMeshVs, shaders::kMeshFs, "meshes");
 
   Buffers& b = *buffers_;
   // lines: one interleaved stream
@@ -355,10 +243,9 @@ SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
     gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                 msaa_colour_);
     gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24,
-                                       context_.Width(), context_.Height());
-    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                msaa_depth_);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, context_.Width(),
+                                       context_.Height());
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) samples_ = 4;
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   }
@@ -373,8 +260,8 @@ SceneRenderer::~SceneRenderer() {
   context_.MakeCurrent();
   Buffers& b = *buffers_;
   const unsigned vaos[] = {b.line_vao, b.sphere_vao, b.uav_vao, b.auv_vao};
-  const unsigned vbos[] = {b.line_vbo, b.corner_vbo, b.sphere_vbo, b.uav_vbo, b.auv_vbo,
-                           b.mesh_instance_vbo};
+  const unsigned vbos[] = {b.line_vbo, b.corner_vbo, b.sphere_vbo,
+                           b.uav_vbo,  b.auv_vbo,    b.mesh_instance_vbo};
   gl_.DeleteVertexArrays(4, vaos);
   gl_.DeleteBuffers(6, vbos);
   gl_.DeleteProgram(programs_->lines);
@@ -398,9 +285,11 @@ void SceneRenderer::DrawLines(const std::vector<float>& vertices, float width_px
 
 void SceneRenderer::DrawSpheres(const std::vector<float>& instances, int mode) {
   if (instances.empty()) return;
+  // far-off markers keep a size at which they can be seen; a ring needs room for its hole
+  const float min_px = mode == kShell ? 0.0f : mode == kRing ? 5.0f : 1.6f;
   gl_.UseProgram(programs_->spheres);
   gl_.Uniform1i(gl_.GetUniformLocation(programs_->spheres, "u_mode"), mode);
-  gl_.Uniform1f(gl_.GetUniformLocation(programs_->spheres, "u_min_px"), mode == kShell ? 0.0f : 1.6f);
+  gl_.Uniform1f(gl_.GetUniformLocation(programs_->spheres, "u_min_px"), min_px);
   gl_.BindVertexArray(buffers_->sphere_vao);
   gl_.BindBuffer(GL_ARRAY_BUFFER, buffers_->sphere_vbo);
   gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
@@ -420,9 +309,43 @@ void SceneRenderer::DrawMeshes(const std::vector<float>& instances, bool water) 
                           static_cast<GLsizei>(instances.size() / kMeshFloats));
 }
 
+void SceneRenderer::DrawMarks(const engine::Overlay& overlay, double marker_m) {
+  // last and over everything, so a vehicle on a vertex never hides its mark: vacant vertices as
+  // dots, occupied vertices and slots as rings about their vehicles, goals and fictitious targets
+  // as small dots
+  std::vector<float>& dots = discs_;
+  std::vector<float>& rings = rings_;
+  dots.clear();
+  rings.clear();
+  for (const auto& p : overlay.points) {
+    const Rgb colour = StyleColour(p.style);
+    switch (p.style) {
+      case engine::OverlayPoint::Style::kVacant:
+        AddSphere(dots, p.position_m, 0.3 * marker_m, colour, 1.0f);
+        break;
+      case engine::OverlayPoint::Style::kOccupied:
+        AddSphere(rings, p.position_m, 0.7 * marker_m, colour, 0.95f);
+        break;
+      case engine::OverlayPoint::Style::kSlot:
+        AddSphere(rings, p.position_m, 0.8 * marker_m, colour, 0.95f);
+        break;
+      case engine::OverlayPoint::Style::kGoal:
+        AddSphere(dots, p.position_m, 0.25 * marker_m, colour, 1.0f);
+        break;
+      case engine::OverlayPoint::Style::kFictitious:
+        AddSphere(dots, p.position_m, 0.22 * marker_m, colour, 1.0f);
+        break;
+    }
+  }
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Enable(GL_BLEND);
+  DrawSpheres(dots, kDisc);
+  DrawSpheres(rings, kRing);
+  gl_.Enable(GL_DEPTH_TEST);
+}
+
 void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay& overlay,
-                         const Camera& camera, const RenderSpec& spec,
-                         const TrailHistory* trails) {
+                         const Camera& camera, const RenderSpec& spec, const TrailHistory* trails) {
   context_.MakeCurrent();
   const int width = context_.Width();
   const int height = context_.Height();
@@ -457,12 +380,14 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
   gl_.ClearColor(palette::kBackground.r, palette::kBackground.g, palette::kBackground.b, 1.0f);
   gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl_.Enable(GL_DEPTH_TEST);
+  // nothing is cut by the near or far plane (the region's edges from inside the box, too)
+  gl_.Enable(GL_DEPTH_CLAMP);
   gl_.DepthFunc(GL_LEQUAL);
   gl_.Enable(GL_BLEND);
   gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   gl_.DepthMask(GL_TRUE);
   const float line_px = std::max(1.0f, static_cast<float>(height) / 540.0f);
-  const double marker_m = MarkerSize(snapshot);
+  const double marker_m = MarkerSize(snapshot, camera.marker_m);
 
   // region: a faint floor grid and the box edges
   const engine::Box& box = snapshot.region;
@@ -497,33 +422,12 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
   }
   DrawLines(lines, line_px);
 
-  // opaque spheres: grid vertices and slots, targets, impostor vehicles
+  // opaque spheres: targets, impostor vehicles
   // (edges fade by alpha: to coverage when multisampled, else blended)
   if (msaa) {
     gl_.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     gl_.Disable(GL_BLEND);
   }
-  std::vector<float>& discs = discs_;
-  discs.clear();
-  if (spec.show_grid) {
-    for (const auto& p : overlay.points) {
-      switch (p.style) {
-        case engine::OverlayPoint::Style::kVacant:
-          AddSphere(discs, p.position_m, 0.28 * marker_m, palette::kVacant, 1.0f);
-          break;
-        case engine::OverlayPoint::Style::kOccupied:
-          AddSphere(discs, p.position_m, 0.30 * marker_m, palette::kOccupied, 1.0f);
-          break;
-        case engine::OverlayPoint::Style::kSlot:
-          AddSphere(discs, p.position_m, 0.45 * marker_m, palette::kSlot, 1.0f);
-          break;
-        case engine::OverlayPoint::Style::kGoal:
-          AddSphere(discs, p.position_m, 0.25 * marker_m, palette::kGoal, 1.0f);
-          break;
-      }
-    }
-  }
-  DrawSpheres(discs, kDisc);
   std::vector<float>& solids = solids_;
   solids.clear();
   for (const auto& t : snapshot.targets) {
@@ -602,6 +506,7 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
     }
     DrawSpheres(shells, kShell);
   }
+  if (spec.show_grid) DrawMarks(overlay, marker_m);
   gl_.DepthMask(GL_TRUE);
 
   // resolve the samples into the osmesa buffer
@@ -613,7 +518,8 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
   }
   const GLenum error = gl_.GetError();
   if (error != GL_NO_ERROR) {
-    throw std::runtime_error("render: GL error " + std::to_string(error) + " while drawing a frame");
+    throw std::runtime_error("render: GL error " + std::to_string(error) +
+                             " while drawing a frame");
   }
 }
 

@@ -28,10 +28,11 @@ inline constexpr Rgb kSensing{0.35f, 0.70f, 1.00f};
 inline constexpr Rgb kLink{0.62f, 0.78f, 1.00f};
 inline constexpr Rgb kTargetHidden{0.95f, 0.22f, 0.25f};
 inline constexpr Rgb kTargetFound{0.30f, 0.90f, 0.42f};
-inline constexpr Rgb kVacant{0.46f, 0.52f, 0.66f};
+inline constexpr Rgb kVacant{0.66f, 0.70f, 0.80f};
 inline constexpr Rgb kOccupied{0.20f, 0.88f, 0.82f};
 inline constexpr Rgb kSlot{0.86f, 0.42f, 1.00f};
 inline constexpr Rgb kGoal{1.00f, 0.93f, 0.45f};
+inline constexpr Rgb kFictitious{0.92f, 0.94f, 1.00f};
 }  // namespace palette
 
 /// Past positions of vehicles and moving targets, one point per captured frame.
@@ -68,8 +69,8 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   /// Draws the scene into the context's framebuffer (read it with OsmesaContext::ReadRgb).
-  void Draw(const engine::Snapshot& snapshot, const engine::Overlay& overlay,
-            const Camera& camera, const RenderSpec& spec, const TrailHistory* trails);
+  void Draw(const engine::Snapshot& snapshot, const engine::Overlay& overlay, const Camera& camera,
+            const RenderSpec& spec, const TrailHistory* trails);
   /// Samples per pixel of mesh scenes (1 when multisampling is unavailable).
   int Samples() const { return samples_; }
 
@@ -79,6 +80,7 @@ class SceneRenderer {
   void DrawLines(const std::vector<float>& vertices, float width_px);
   void DrawSpheres(const std::vector<float>& instances, int mode);
   void DrawMeshes(const std::vector<float>& instances, bool water);
+  void DrawMarks(const engine::Overlay& overlay, double marker_m);
 
   OsmesaContext& context_;
   const GlApi& gl_;
@@ -91,16 +93,21 @@ class SceneRenderer {
   std::unique_ptr<Programs> programs_;
   std::unique_ptr<Buffers> buffers_;
   // per-frame vertex and instance streams, kept so frames reuse their capacity
-  std::vector<float> lines_, discs_, solids_, mesh_instances_, faded_, shells_;
+  std::vector<float> lines_, discs_, rings_, solids_, mesh_instances_, faded_, shells_;
 };
 
-/// World size of a vehicle marker (half its drawn length) for this snapshot, in metres: a
-/// fraction of the region, kept below the sensing radius and smaller for large swarms.
-double MarkerSize(const engine::Snapshot& snapshot);
+/// World size of a vehicle marker (half its drawn length) for this snapshot, in metres: the
+/// view's (Camera::marker_m) or else 1.8 % of the region's diagonal, kept below the sensing
+/// radius and smaller for large swarms.
+double MarkerSize(const engine::Snapshot& snapshot, double view_marker_m = 0.0);
 
-/// The legend entries for what this frame shows.
-std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot,
-                                const engine::Overlay& overlay,
+/// The colour a mark of this style is drawn in.
+Rgb StyleColour(engine::OverlayPoint::Style style);
+
+/// The legend entries for what this frame shows: the vehicles by profile (RenderSpec::
+/// vehicle_label), failed ones, targets found and not, and each mark style drawn, named as the
+/// algorithm's overlay labels it.
+std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot, const engine::Overlay& overlay,
                                 const RenderSpec& spec);
 
 }  // namespace swarm3d::render

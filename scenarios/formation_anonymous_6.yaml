@@ -46,7 +46,7 @@ stop:
 
 render:
   every_seconds: 0.5       # a frame every half simulated second (rounds are every 0.01 s)
-  camera: follow           # the region is large; keep the formation in view
+  # camera: follow, the default for formations (the region is large; the swarm is kept in view)
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
 # all converged, max_error_m 0.015-0.101, time_to_converge_s 18.8-87.9.

@@ -63,7 +63,7 @@
 //   render.every_rounds                   integer >= 0 (0: by time)    1
 //   render.every_seconds                  number >= 0 s (0: by round)  0; setting it alone
 //                                                                      switches every_rounds off
-//   render.camera                         fixed | orbit | follow       orbit
+//   render.camera                         fixed | orbit | follow       orbit (formation: follow)
 //   render.orbit_speed                    number, deg per sim second   2
 //   render.sensing, .links, .grid, .trails, .video   bool     true, true, true, true, false
 //   render.trail_length                   integer in [1, 100000]       60
@@ -257,7 +257,9 @@ void LoadAlgorithm(const Section& root, const YAML::Node& doc,
   }
 }
 
-void LoadRender(const Section& root, RenderSpec& render) {
+// the camera's default: a formation flies off across a region it is a speck in, so its frames
+// follow it; everything else is framed by the region
+void LoadRender(const Section& root, const std::string& algorithm, RenderSpec& render) {
   const Section s = root.Child(
       "render", {"enabled", "size", "every_rounds", "every_seconds", "camera", "orbit_speed",
                  "sensing", "links", "grid", "trails", "trail_length", "video", "plot"});
@@ -283,7 +285,8 @@ void LoadRender(const Section& root, RenderSpec& render) {
   if (render.every_rounds == 0 && render.every_seconds == 0) {
     s.Fail("every_rounds", "one of every_rounds and every_seconds must be > 0");
   }
-  const std::string camera = s.Choice("camera", "orbit", {"fixed", "orbit", "follow"});
+  const std::string camera = s.Choice("camera", algorithm == "formation" ? "follow" : "orbit",
+                                      {"fixed", "orbit", "follow"});
   render.camera = camera == "fixed"   ? RenderSpec::Camera::kFixed
                   : camera == "orbit" ? RenderSpec::Camera::kOrbit
                                       : RenderSpec::Camera::kFollow;
@@ -347,7 +350,7 @@ Scenario LoadTree(const Context& ctx, const YAML::Node& doc,
   scenario.output.dir = output.String("dir", "");
   scenario.output.metrics = output.Bool("metrics", true);
 
-  LoadRender(root, scenario.render);
+  LoadRender(root, scenario.algorithm.name, scenario.render);
   scenario.expect = LoadExpect(root, scenario.algorithm.name, scenario.summary_prototype);
   return scenario;
 }

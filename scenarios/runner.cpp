@@ -46,6 +46,7 @@ class Frames {
     if (options.frames_dir.empty()) throw std::invalid_argument("RunScenario: frames_dir is empty");
 #ifdef SWARM3D_HAVE_RENDER
     render_.medium = scenario.world.profile.medium;
+    render_.vehicle_label = scenario.world.profile.name;
     recorder_ = std::make_unique<render::FrameRecorder>(render_, options.frames_dir, scenario.name);
     frames_dir_ = options.frames_dir;
     video_path_ = options.video_path;

@@ -101,6 +101,8 @@ if(SWARM3D_BUILD_RENDER)
   swarm3d_add_test(render_png_writer_test SOURCES render/png_writer_test.cpp LIBS swarm3d::render)
   swarm3d_add_test(render_scene_renderer_test SOURCES render/scene_renderer_test.cpp LIBS swarm3d::render)
   swarm3d_add_test(render_video_test SOURCES render/video_test.cpp LIBS swarm3d::render)
+  swarm3d_add_test(frames_test SOURCES scenarios/frames_test.cpp
+    LIBS swarm3d::scenarios swarm3d::render)
 endif()
 
 # batch, tune and their statistics

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace swarm3d::render {
 namespace {
@@ -67,8 +69,8 @@ TEST(CameraTest, OrbitTurnsWithSimulatedTime) {
   const Camera b = FrameCamera(spec, snapshot);
   const Vec3 da = a.eye_m - a.target_m, db = b.eye_m - b.target_m;
   EXPECT_NEAR(engine::Norm(da), engine::Norm(db), 1e-9);
-  const double cos_turn = (da.x * db.x + da.y * db.y) /
-                          (std::hypot(da.x, da.y) * std::hypot(db.x, db.y));
+  const double cos_turn =
+      (da.x * db.x + da.y * db.y) / (std::hypot(da.x, da.y) * std::hypot(db.x, db.y));
   EXPECT_NEAR(cos_turn, 0.0, 1e-9);
   EXPECT_GT(da.x * db.y - da.y * db.x, 0.0);  // counter-clockwise seen from above
 }
@@ -87,6 +89,75 @@ TEST(CameraTest, FollowCentresTheLiveVehicles) {
   EXPECT_NEAR(camera.target_m.x, 15.0, 1e-9);
   EXPECT_NEAR(camera.target_m.y, 25.0, 1e-9);
   EXPECT_NEAR(camera.target_m.z, 35.0, 1e-9);
+}
+
+TEST(CameraTest, FollowLooksAlongTheTravelAndMovesSmoothly) {
+  // a 20 m tetrahedron flying north at 8 m/s through a 2 km region, a frame every 0.5 s
+  engine::Snapshot snapshot;
+  snapshot.region = {{-1000, -1000, -300}, {1000, 1000, 300}};
+  const Vec3 offsets[4] = {{0, 0, 0}, {20, 0, 0}, {10, 17.3, 0}, {10, 5.8, 16.3}};
+  snapshot.vehicles.resize(4);
+  RenderSpec spec;
+  spec.camera = RenderSpec::Camera::kFollow;
+  CameraRig rig(spec);
+  Camera previous;
+  for (int frame = 0; frame < 60; ++frame) {
+    snapshot.time_s = 0.5 * frame;
+    const Vec3 centre{0, -200 + 8.0 * snapshot.time_s, 0};
+    for (int i = 0; i < 4; ++i) {
+      auto& v = snapshot.vehicles[static_cast<size_t>(i)];
+      v.pose.position_m = centre + offsets[i];
+      v.pose.yaw_rad = 0.5 * engine::kPi;
+      v.speed_m_s = 8.0;
+    }
+    const Camera camera = rig.Next(snapshot, {});
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    double lo_y = 1e9, hi_y = -1e9;
+    for (const auto& v : snapshot.vehicles) {
+      double x = 0, y = 0;
+      ASSERT_TRUE(ProjectToPixel(camera, spec.width, spec.height, v.pose.position_m, x, y));
+      EXPECT_GT(x, 0.0);
+      EXPECT_LT(x, spec.width);
+      lo_y = std::min(lo_y, y);
+      hi_y = std::max(hi_y, y);
+    }
+    EXPECT_GT(lo_y, 0.0);
+    EXPECT_LT(hi_y, spec.height);
+    EXPECT_GT((hi_y - lo_y) / spec.height, 1.0 / 3.0);
+    // the centre is led by the velocity: it never lags far behind a steady swarm
+    EXPECT_LT(engine::Distance(camera.target_m, centre + Vec3{10, 8.65, 8.15}), 1.0);
+    if (frame > 0) {
+      EXPECT_LT(engine::Distance(camera.eye_m, previous.eye_m), 0.5 * 8.0 + 15.0);
+    }
+    previous = camera;
+  }
+  // once the heading has settled, the way ahead lies to the right of the frame and into it
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  ASSERT_TRUE(ProjectToPixel(previous, spec.width, spec.height, previous.target_m, x0, y0));
+  ASSERT_TRUE(ProjectToPixel(previous, spec.width, spec.height, previous.target_m + Vec3{0, 10, 0},
+                             x1, y1));
+  EXPECT_GT(x1 - x0, 20.0);
+  EXPECT_LT(y1, y0);
+  EXPECT_GT(previous.marker_m, 0.0);
+}
+
+TEST(CameraTest, ClipPlanesHoldTheRegionFromInsideAndOutside) {
+  const engine::Box region{{0, 0, 0}, {100, 50, 20}};
+  for (const Vec3 eye : {Vec3{1, 1, 19}, Vec3{-300, -200, 120}}) {
+    Camera camera;
+    camera.eye_m = eye;
+    camera.target_m = {50, 25, 10};
+    FitClipPlanes(camera, region, {}, 0.0);
+    const Vec3 forward = engine::Normalized(camera.target_m - camera.eye_m);
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner{(k & 1) ? 100.0 : 0.0, (k & 2) ? 50.0 : 0.0, (k & 4) ? 20.0 : 0.0};
+      const double depth = engine::Dot(corner - eye, forward);
+      EXPECT_LT(depth, camera.far_m);
+      if (eye.x < 0) EXPECT_GT(depth, camera.near_m);
+    }
+    EXPECT_GT(camera.near_m, 0.0);
+    EXPECT_LE(camera.near_m, eye.x < 0 ? 1e9 : 1e-3 * camera.far_m + 1e-3);
+  }
 }
 
 }  // namespace

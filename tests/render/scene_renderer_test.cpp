@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "render/osmesa_context.h"
 #include "render/png_writer.h"
@@ -152,7 +154,21 @@ TEST_F(SceneRendererTest, SensingSphereTintsAroundTheVehicle) {
   EXPECT_GT(tinted.b, tinted.r);
 }
 
-TEST_F(SceneRendererTest, GridVerticesDrawnInTwoColoursOnlyWhenShown) {
+bool IsTeal(Rgb8 c) { return c.g > 150 && c.b > 140 && c.r < 110; }
+
+// pixels within radius_px of (x, y) that pass the test
+template <typename Pred>
+int CountAround(const Image& image, int x, int y, int radius_px, Pred pred) {
+  int count = 0;
+  for (int dy = -radius_px; dy <= radius_px; ++dy) {
+    for (int dx = -radius_px; dx <= radius_px; ++dx) {
+      if (dx * dx + dy * dy <= radius_px * radius_px && pred(At(image, x + dx, y + dy))) ++count;
+    }
+  }
+  return count;
+}
+
+TEST_F(SceneRendererTest, GridVerticesDrawnAsDotsAndRingsOnlyWhenShown) {
   overlay_.points.push_back({{2.0, 2.0, 5.0}, engine::OverlayPoint::Style::kVacant});
   overlay_.points.push_back({{8.0, 8.0, 5.0}, engine::OverlayPoint::Style::kOccupied});
   int xv = 0, yv = 0, xo = 0, yo = 0;
@@ -160,14 +176,96 @@ TEST_F(SceneRendererTest, GridVerticesDrawnInTwoColoursOnlyWhenShown) {
   Project(overlay_.points[1].position_m, xo, yo);
   const Image shown = Render();
   const Rgb8 vacant = At(shown, xv, yv);
-  const Rgb8 occupied = At(shown, xo, yo);
   EXPECT_FALSE(IsBackground(vacant));
-  EXPECT_FALSE(IsBackground(occupied));
-  EXPECT_GT(occupied.g - occupied.r, vacant.g - vacant.r + 50);
+  EXPECT_FALSE(IsTeal(vacant));
+  // an occupied vertex is a teal ring: hollow in the middle, teal around it
+  EXPECT_TRUE(IsBackground(At(shown, xo, yo)));
+  EXPECT_GT(CountAround(shown, xo, yo, 6, IsTeal), 10);
   spec_.show_grid = false;
   const Image hidden = Render();
   EXPECT_TRUE(IsBackground(At(hidden, xv, yv)));
-  EXPECT_TRUE(IsBackground(At(hidden, xo, yo)));
+  EXPECT_EQ(CountAround(hidden, xo, yo, 6, IsTeal), 0);
+}
+
+TEST_F(SceneRendererTest, OccupiedVertexStaysVisibleWithAVehicleOnIt) {
+  // the vehicle sits on the vertex, between it and the camera: the ring is still drawn round it
+  const engine::Vec3 vertex = snapshot_.vehicles[0].pose.position_m - engine::Vec3{0, 0, 0.3};
+  overlay_.points.push_back({vertex, engine::OverlayPoint::Style::kOccupied});
+  int x = 0, y = 0;
+  Project(vertex, x, y);
+  const Image image = Render();
+  EXPECT_GT(CountAround(image, x, y, 3, IsOrange), 0);  // the vehicle in the middle
+  EXPECT_GT(CountAround(image, x, y, 8, IsTeal), 10);   // the ring about it
+}
+
+TEST_F(SceneRendererTest, RegionEdgesDrawnWholeFromInsideTheBoxNearAnEdge) {
+  // nothing but the region, seen from just inside one of its top edges, and from far outside
+  // through a follow camera framing a speck of a swarm in a 2 km region (where the near and
+  // far planes used to cut the box)
+  snapshot_.vehicles.clear();
+  snapshot_.targets.clear();
+  spec_.show_grid = false;
+  struct View {
+    const char* name;
+    engine::Box region;
+    Camera camera;
+  };
+  std::vector<View> views;
+  View inside{"inside", {{0, 0, 0}, {10, 10, 10}}, {}};
+  inside.camera.eye_m = {0.4, 0.3, 9.6};
+  inside.camera.target_m = {6, 7, 4};
+  FitClipPlanes(inside.camera, inside.region, {}, 0.0);
+  views.push_back(inside);
+  View far{"follow", {{-1000, -1000, -300}, {1000, 1000, 300}}, {}};
+  engine::Snapshot speck;
+  speck.region = far.region;
+  speck.vehicles.resize(4);
+  for (int i = 0; i < 4; ++i)
+    speck.vehicles[i].pose.position_m = {10.0 * i, 5.0 * (i % 2), 3.0 * i};
+  RenderSpec follow = spec_;
+  follow.camera = RenderSpec::Camera::kFollow;
+  far.camera = FrameCamera(follow, speck);
+  views.push_back(far);
+
+  const Vec3 lit{palette::kBoxEdge.r * 255.0, palette::kBoxEdge.g * 255.0,
+                 palette::kBoxEdge.b * 255.0};
+  auto is_edge = [&lit](Rgb8 c) { return c.b > 0.6 * lit.z && c.r > 0.5 * lit.x; };
+  for (const View& view : views) {
+    SCOPED_TRACE(view.name);
+    snapshot_.region = view.region;
+    camera_ = view.camera;
+    const Image image = Render();
+    const engine::Box& b = view.region;
+    const Vec3 forward = engine::Normalized(camera_.target_m - camera_.eye_m);
+    int seen = 0, missed = 0, edges_seen = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int corner = 0; corner < 4; ++corner) {
+        bool edge_seen = false;
+        for (int k = 0; k <= 400; ++k) {
+          double c[3];
+          const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+          c[u] = (corner & 1) ? b.max[u] : b.min[u];
+          c[w] = (corner & 2) ? b.max[w] : b.min[w];
+          c[axis] = b.min[axis] + (b.max[axis] - b.min[axis]) * k / 400.0;
+          const Vec3 p{c[0], c[1], c[2]};
+          if (engine::Dot(p - camera_.eye_m, forward) < 0.05) continue;  // behind the eye
+          double x = 0, y = 0;
+          if (!ProjectToPixel(camera_, kWidth, kHeight, p, x, y)) continue;
+          if (x < 3 || y < 3 || x > kWidth - 4 || y > kHeight - 4) continue;
+          if (Near(image, static_cast<int>(x), static_cast<int>(y), is_edge)) {
+            ++seen;
+            edge_seen = true;
+          } else {
+            ++missed;
+          }
+        }
+        edges_seen += edge_seen ? 1 : 0;
+      }
+    }
+    EXPECT_GE(edges_seen, 3);
+    EXPECT_GT(seen, 300);
+    EXPECT_EQ(missed, 0);
+  }
 }
 
 TEST_F(SceneRendererTest, LinksDrawnUpToTheirCap) {
@@ -231,9 +329,10 @@ TEST(SceneRendererHeadingTest, MeshPointsAlongYawAndPitch) {
   const auto dir = std::filesystem::temp_directory_path() / "swarm3d_heading_assets";
   std::filesystem::create_directories(dir);
   for (const char* name : {"uav.obj", "auv.obj"}) {
-    std::ofstream(dir / name) << "v 0 -0.3 -0.3\nv 1 -0.3 -0.3\nv 1 0.3 -0.3\nv 0 0.3 -0.3\n"
-                                 "v 0 -0.3 0.3\nv 1 -0.3 0.3\nv 1 0.3 0.3\nv 0 0.3 0.3\n"
-                                 "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+    std::ofstream(dir / name)
+        << "v 0 -0.3 -0.3\nv 1 -0.3 -0.3\nv 1 0.3 -0.3\nv 0 0.3 -0.3\n"
+           "v 0 -0.3 0.3\nv 1 -0.3 0.3\nv 1 0.3 0.3\nv 0 0.3 0.3\n"
+           "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
   }
   ASSERT_EQ(setenv("SWARM3D_ASSETS", dir.c_str(), 1), 0);
   OsmesaContext context(kWidth, kHeight);
@@ -315,6 +414,28 @@ TEST(LegendTest, NamesOnlyWhatIsShown) {
   ASSERT_EQ(legend.size(), 3u);
   EXPECT_EQ(legend[1].label, "target found");
   EXPECT_EQ(legend[2].label, "formation slot");
+}
+
+TEST(LegendTest, TheAlgorithmAndTheProfileNameTheEntries) {
+  engine::Snapshot s;
+  s.vehicles.resize(2);
+  s.targets.resize(2);
+  s.targets[1].found = true;
+  RenderSpec spec;
+  spec.vehicle_label = "fixed_wing";
+  engine::Overlay overlay;
+  overlay.points.push_back({{0, 0, 0}, engine::OverlayPoint::Style::kVacant});
+  overlay.points.push_back({{1, 0, 0}, engine::OverlayPoint::Style::kOccupied});
+  overlay.points.push_back({{2, 0, 0}, engine::OverlayPoint::Style::kFictitious});
+  overlay.Label(engine::OverlayPoint::Style::kVacant, "vertex not visited");
+  overlay.Label(engine::OverlayPoint::Style::kOccupied, "vertex visited");
+  const auto legend = Legend(s, overlay, spec);
+  std::vector<std::string> labels;
+  for (const auto& entry : legend) labels.push_back(entry.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"fixed wing UAV", "target not found", "target found",
+                                              "vertex not visited", "vertex visited",
+                                              "fictitious target"}));
+  EXPECT_EQ(legend[4].colour.g, palette::kOccupied.g);
 }
 
 }  // namespace
