@@ -3,6 +3,7 @@
 # assets/ (SWARM3D_ASSET_DIR), overridable at run time with the SWARM3D_ASSETS variable.
 add_library(swarm3d_render STATIC
   camera.cpp
+  contact_sheet.cpp
   frame_recorder.cpp
   mesh.cpp
   osmesa_context.cpp

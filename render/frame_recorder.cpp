@@ -33,7 +33,8 @@ std::string InfoLine(const engine::Snapshot& snapshot) {
 void RemoveOldFrames(const std::filesystem::path& dir) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") {
+    if (entry.is_regular_file() && name.rfind("frame_", 0) == 0 &&
+        entry.path().extension() == ".png") {
       std::filesystem::remove(entry.path());
     }
   }
@@ -63,6 +64,7 @@ struct FrameRecorder::Impl {
   PngWriterQueue writer{4};
   int frames = 0;
   bool finished = false;
+  std::vector<std::string> captions;
   // the frame drawn last, still rasterizing on llvmpipe's threads, and its text
   bool pending = false;
   std::vector<std::string> pending_lines;
@@ -97,8 +99,7 @@ FrameRecorder::FrameRecorder(const RenderSpec& spec, const std::string& frames_d
 
 FrameRecorder::~FrameRecorder() = default;
 
-void FrameRecorder::Capture(const engine::Snapshot& snapshot,
-                            const engine::Overlay& overlay) {
+void FrameRecorder::Capture(const engine::Snapshot& snapshot, const engine::Overlay& overlay) {
   Impl& s = *impl_;
   if (s.finished) throw std::logic_error("render: FrameRecorder::Capture after Finish");
   // the previous frame rasterized while the simulation ran; collect it before drawing over it
@@ -113,7 +114,13 @@ void FrameRecorder::Capture(const engine::Snapshot& snapshot,
   if (!overlay.headline.empty()) s.pending_lines.push_back(overlay.headline);
   s.pending_legend = Legend(snapshot, overlay, s.spec);
   s.pending = true;
+  char caption[96];
+  std::snprintf(caption, sizeof(caption), "round %llu  \u00b7  t = %.1f s",
+                static_cast<unsigned long long>(snapshot.round), snapshot.time_s);
+  s.captions.emplace_back(caption);
 }
+
+const std::vector<std::string>& FrameRecorder::Captions() const { return impl_->captions; }
 
 int FrameRecorder::Finish() {
   impl_->finished = true;

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/overlay.h"
 #include "engine/snapshot.h"
@@ -26,6 +27,8 @@ class FrameRecorder {
   void Capture(const engine::Snapshot& snapshot, const engine::Overlay& overlay);
   /// Waits for every queued frame to be written; throws on a write error. Returns frames written.
   int Finish();
+  /// One caption per frame captured, in order: "round 40  ·  t = 12.0 s".
+  const std::vector<std::string>& Captions() const;
 
  private:
   struct Impl;

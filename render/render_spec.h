@@ -25,6 +25,7 @@ struct RenderSpec {
   int trail_length = 60;  ///< points kept per trail
   bool video = false;     ///< also write run.mp4 when ffmpeg is present
   bool plot = false;      ///< also write metrics.png (gnuplot, by scenarios/plot; not GL)
+  bool contact_sheet = false;  ///< also write frames.png, 12 frames at a glance (needs frames)
   /// which mesh draws the vehicles (UAV for air, AUV for water); the runner copies
   /// world.profile.medium here
   engine::Medium medium = engine::Medium::kAir;

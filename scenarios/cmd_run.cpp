@@ -42,6 +42,8 @@ constexpr char kRunHelp[] =
     "  --frames-every N   a frame every N rounds (implies --frames)\n"
     "  --size WxH         frame size in pixels (default 1280x720)\n"
     "  --video            also encode DIR/run.mp4 with ffmpeg when installed (implies --frames)\n"
+    "  --contact-sheet    also write DIR/frames.png: 12 evenly spaced frames with their rounds\n"
+    "                     (implies --frames; the same as render.contact_sheet: true)\n"
     "  --plot             also plot the headline metric over the run into DIR/metrics.png\n"
     "                     (gnuplot; the same as render.plot: true)\n"
     "exit status: 0 done, 1 runtime error, 2 bad usage or scenario (then nothing is written),\n"
@@ -230,6 +232,8 @@ int CmdRun(int argc, char** argv) {
         sets.push_back("render.video=true");
       } else if (args.Flag("--plot")) {
         sets.push_back("render.plot=true");
+      } else if (args.Flag("--contact-sheet")) {
+        sets.push_back("render.contact_sheet=true");
       } else {
         const std::string positional = args.Positional();
         if (!file.empty()) throw UsageError("unexpected argument " + positional);

@@ -68,6 +68,8 @@
 //   render.sensing, .links, .grid, .trails, .video   bool     true, true, true, true, false
 //   render.trail_length                   integer in [1, 100000]       60
 //   render.plot                           bool (metrics.png, gnuplot)  false
+//   render.contact_sheet                  bool (frames.png; implies    false
+//                                         render.enabled)
 //   expect.*                              what `swarm3d check` requires of the runs (expect_schema.cpp)
 #include "scenarios/loader.h"
 
@@ -262,7 +264,8 @@ void LoadAlgorithm(const Section& root, const YAML::Node& doc,
 void LoadRender(const Section& root, const std::string& algorithm, RenderSpec& render) {
   const Section s = root.Child(
       "render", {"enabled", "size", "every_rounds", "every_seconds", "camera", "orbit_speed",
-                 "sensing", "links", "grid", "trails", "trail_length", "video", "plot"});
+                 "sensing", "links", "grid", "trails", "trail_length", "video", "plot",
+                 "contact_sheet"});
   render.enabled = s.Bool("enabled", render.enabled);
   if (s.Has("size")) {
     const std::vector<double> size = ToNumberList(s.ctx(), s.Value("size"), s.PathOf("size"), 2);
@@ -298,6 +301,9 @@ void LoadRender(const Section& root, const std::string& algorithm, RenderSpec& r
   render.trail_length = static_cast<int>(s.Count("trail_length", 60, 1, 100000));
   render.video = s.Bool("video", render.video);
   render.plot = s.Bool("plot", render.plot);
+  // a contact sheet is made of the frames, so asking for one turns them on
+  render.contact_sheet = s.Bool("contact_sheet", render.contact_sheet);
+  if (render.contact_sheet) render.enabled = true;
 }
 
 bool IsSafeName(const std::string& name) {

@@ -16,6 +16,7 @@ RunFolder::RunFolder(const std::filesystem::path& dir) : staged_(dir) {}
 RunOptions RunFolder::Options(RunOptions options) const {
   options.frames_dir = (staged_.staging() / "frames").string();
   options.video_path = (staged_.staging() / "run.mp4").string();
+  options.contact_sheet_path = (staged_.staging() / "frames.png").string();
   return options;
 }
 

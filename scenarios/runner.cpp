@@ -11,6 +11,7 @@
 #include "engine/world.h"
 #ifdef SWARM3D_HAVE_RENDER
 #include "render/frame_recorder.h"
+#include "render/contact_sheet.h"
 #include "render/video.h"
 #endif
 
@@ -50,6 +51,8 @@ class Frames {
     recorder_ = std::make_unique<render::FrameRecorder>(render_, options.frames_dir, scenario.name);
     frames_dir_ = options.frames_dir;
     video_path_ = options.video_path;
+    sheet_path_ = options.contact_sheet_path;
+    scenario_name_ = scenario.name;
 #else
     throw std::runtime_error(
         "this swarm3d was built without the renderer (SWARM3D_BUILD_RENDER=OFF); no frames");
@@ -94,6 +97,9 @@ class Frames {
                              : 25.0;
       render::EncodeVideo(frames_dir_, video_path_, fps, video_message);
     }
+    if (render_.contact_sheet && !sheet_path_.empty()) {
+      render::WriteContactSheet(frames_dir_, recorder_->Captions(), scenario_name_, sheet_path_);
+    }
     return frames;
 #else
     (void)video_message;
@@ -109,6 +115,8 @@ class Frames {
   std::unique_ptr<render::FrameRecorder> recorder_;
   std::string frames_dir_;
   std::string video_path_;
+  std::string sheet_path_;
+  std::string scenario_name_;
 #endif
 };
 

@@ -31,6 +31,8 @@ struct RunOptions {
   bool allow_frames = true;
   std::string frames_dir;  ///< folder for frame_NNNNNN.png (required when frames are rendered)
   std::string video_path;  ///< where render.video writes the MP4 ("" = no video)
+  /// where render.contact_sheet writes its sheet of 12 frames ("" = no sheet)
+  std::string contact_sheet_path;
   /// Called about every progress_interval_s of wall time (may be empty).
   std::function<void(const RunProgress&)> progress;
   double progress_interval_s = 0.5;

@@ -81,6 +81,19 @@ TEST_F(CmdRunTest, PlotFlagWritesMetricsPngBesideTheNumbers) {
   EXPECT_TRUE(fs::exists(dir_ / "batch/trials.png"));
 }
 
+TEST_F(CmdRunTest, ContactSheetFlagWritesFramesPngAndImpliesFrames) {
+  Write("meet.yaml",
+        "name: meet\nvehicles: {count: 4}\nregion: {size: [40, 40, 40]}\n"
+        "render: {size: [160, 96]}\nstop: {max_rounds: 30}\n");
+  std::string err;
+  ASSERT_EQ(Swarm3d("run meet.yaml --quiet --contact-sheet --out run", err), 0) << err;
+  EXPECT_TRUE(fs::exists(dir_ / "run/frames/frame_000001.png"));
+  ASSERT_TRUE(fs::exists(dir_ / "run/frames.png"));
+  // a rerun without it replaces the folder whole: no stale sheet
+  ASSERT_EQ(Swarm3d("run meet.yaml --quiet --out run", err), 0) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "run/frames.png"));
+}
+
 TEST_F(CmdRunTest, ReproduceWritesItsFolderAsAUnit) {
   const std::string scenarios = std::string(std::getenv("SWARM3D_SOURCE_DIR")) + "/scenarios";
   const std::string command = "reproduce --trials 1 --only formation --jobs 2 --quiet --out rep "
