@@ -39,6 +39,10 @@ struct Headline {
   bool over_time = false;    ///< x is time_s (else round)
   bool log_scale = false;    ///< y on a log scale (errors that shrink by decades)
   std::string summary_key;   ///< the batch plot's per-trial figure ("" = none)
+  /// A figure the thesis gives for this setting, marked on the run's plot as a line at
+  /// x = thesis_x (NaN = none) labelled thesis_label.
+  double thesis_x = std::numeric_limits<double>::quiet_NaN();
+  std::string thesis_label;
 };
 
 class Algorithm {

@@ -225,6 +225,32 @@ Overlay CoverageAlgorithm::Draw(const engine::Snapshot&) const {
   return overlay;
 }
 
+Headline CoverageAlgorithm::HeadlineMetric() const {
+  Headline headline{"occupancy_pct", "occupied vertices of the target set (%)", false, false,
+                    "rounds_to_full"};
+  if (consensus_rounds_ >= 0) {
+    const int steps = ThesisCoverageSteps(params_.grid);
+    headline.thesis_x = static_cast<double>(consensus_rounds_ + steps);
+    headline.thesis_label = "thesis: full " + std::to_string(steps) +
+                            " steps after consensus (Table comp1, 100 sensors)";
+  }
+  return headline;
+}
+
+int ThesisCoverageSteps(GridKind grid) {
+  switch (grid) {
+    case GridKind::kTruncatedOctahedron:
+      return 17;
+    case GridKind::kCube:
+      return 28;
+    case GridKind::kHexagonalPrism:
+      return 23;
+    case GridKind::kRhombicDodecahedron:
+      return 22;
+  }
+  return 0;
+}
+
 bool ParseSpreadRule(std::string_view name, SpreadRule& rule) {
   if (name == "exclusive")
     rule = SpreadRule::kExclusive;

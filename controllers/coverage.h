@@ -163,7 +163,7 @@ class SpreadAgent : public Agent {
   std::set<uint64_t> targets_;  ///< VertexKeys of the target set, fixed once spreading
   bool has_claim_ = false;
   SpreadClaim claim_;
-  bool holder_ = false;   ///< gradient rule: holds its target vertex (else a guest there)
+  bool holder_ = false;  ///< gradient rule: holds its target vertex (else a guest there)
   /// gradient rule: rounds left before a holder that became a guest may claim (its neighbours
   /// must first hear, or forget, that it no longer only holds)
   uint64_t demoted_rounds_ = 0;
@@ -177,8 +177,8 @@ class SpreadAgent : public Agent {
     uint64_t vertex = 0;   ///< VertexKey of the vertex it said it holds or flies to
     uint64_t claimed = 0;  ///< VertexKey of the vertex it claimed then (its next vertex)
     bool has_claim = false;
-    bool may_claim = true;  ///< gradient rule: a guest (a holder never claims)
-    uint64_t round = 0;     ///< the round it was last heard in
+    bool may_claim = true;      ///< gradient rule: a guest (a holder never claims)
+    uint64_t round = 0;         ///< the round it was last heard in
     uint32_t rounds_heard = 0;  ///< bit k: heard in round `round − k`
   };
   std::vector<Heard> heard_;
@@ -216,10 +216,9 @@ class CoverageAlgorithm : public Algorithm {
   Summary Summarize() const override;
   /// Vertices of the target set held.
   double Progress() const override { return static_cast<double>(last_.occupied); }
-  Headline HeadlineMetric() const override {
-    return {"occupancy_pct", "occupied vertices of the target set (%)", false, false,
-            "rounds_to_full"};
-  }
+  /// Occupancy over rounds, with the thesis's steps to full coverage on this grid (Table comp1)
+  /// marked after the run's consensus ended.
+  Headline HeadlineMetric() const override;
   Overlay Draw(const engine::Snapshot& snapshot) const override;
 
   /// The measures of a snapshot on the reference grid (the lowest-id spreading agent's).
@@ -246,6 +245,10 @@ class CoverageAlgorithm : public Algorithm {
   std::vector<double> intruder_entry_s_;  ///< when each intruder came inside, −1 until then
   std::vector<OverlayPoint> overlay_;
 };
+
+/// Steps to full coverage the thesis measured on this grid (ch. 2, Table comp1: 100 sensors,
+/// truncated octahedron 17, cube 28, hexagonal prism 23, rhombic dodecahedron 22).
+int ThesisCoverageSteps(GridKind grid);
 
 /// Parses "exclusive" / "literal" / "gradient".
 bool ParseSpreadRule(std::string_view name, SpreadRule& rule);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "controllers/grid_checks.h"
@@ -91,6 +92,13 @@ std::vector<VertexIndex> ShapeVertices(const Lattice& lattice, const ShapeSpec& 
   return out;
 }
 
+Headline ShapeAlgorithm::HeadlineMetric() const {
+  Headline headline = CoverageAlgorithm::HeadlineMetric();
+  headline.thesis_x = std::numeric_limits<double>::quiet_NaN();
+  headline.thesis_label.clear();
+  return headline;
+}
+
 ShapeAlgorithm::ShapeAlgorithm(const SpreadParams& params, const ShapeSpec& shape,
                                const RunContext& run)
     : CoverageAlgorithm(
@@ -154,9 +162,9 @@ AlgorithmInfo ShapeAlgorithmInfo() {
   for (ParamSpec& p : SpreadParamSpecs()) {
     if (p.key != "set") info.params.push_back(std::move(p));
   }
-  info.params.push_back(ChoiceSpec("shape", "sphere",
-                                   "the shape, centred on the agreed grid origin in the agreed frame",
-                                   {"sphere", "cuboid", "torus", "ellipsoid"}));
+  info.params.push_back(ChoiceSpec(
+      "shape", "sphere", "the shape, centred on the agreed grid origin in the agreed frame",
+      {"sphere", "cuboid", "torus", "ellipsoid"}));
   const auto positive = [](std::string key, double def, std::string doc) {
     return NumberSpec(std::move(key), ParamKind::kNumber, def, std::move(doc), 0.0, true);
   };
@@ -183,8 +191,10 @@ AlgorithmInfo ShapeAlgorithmInfo() {
     const double half_diagonal_m = 0.5 * Norm(run.world.region.Size());
     if (!(r <= half_diagonal_m)) {
       throw ParamError("shape", std::string("the ") + ShapeName(shape.kind) + " reaches " +
-                                    std::to_string(r) + " m from its centre, beyond the region "
-                                    "(half its diagonal is " + std::to_string(half_diagonal_m) + " m)");
+                                    std::to_string(r) +
+                                    " m from its centre, beyond the region "
+                                    "(half its diagonal is " +
+                                    std::to_string(half_diagonal_m) + " m)");
     }
     const double rs = run.world.sensing.range_m;
     const double ball_vertices = std::pow(2.0 * (r + rs), 3) / GridCellVolume(params.grid, rs);

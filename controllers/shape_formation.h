@@ -34,6 +34,8 @@ class ShapeAlgorithm : public CoverageAlgorithm {
  public:
   ShapeAlgorithm(const SpreadParams& params, const ShapeSpec& shape, const RunContext& run);
   Summary Summarize() const override;
+  /// Occupancy over rounds; the thesis gives no step count for shapes to mark.
+  Headline HeadlineMetric() const override;
 
  protected:
   /// Every vehicle on a distinct vertex inside the shape, or, with more vehicles than shape

@@ -21,14 +21,14 @@ constexpr double kRegionFill = 0.86;
 // swarm flies away to the right of the frame
 constexpr double kFollowFill = 0.75;
 constexpr double kFollowKeepIn = 0.92;
-constexpr double kFollowMinRadiusM = 8.0;
+constexpr double kFollowMinRadiusM = 6.0;
 constexpr double kFollowWidenAtMost = 1.15;
 // from higher than a region view: a swarm spread flat over a layer still fills the frame's height
 constexpr double kFollowElevationDeg = 38.0;
 constexpr double kChaseDeg = -125.0;
 // a vehicle's drawn half-length in a follow view, as a share of the framed size (a region view
 // uses 1.8 % of the region's diagonal): a few vehicles, so they are drawn larger
-constexpr double kFollowMarkerShare = 0.035;
+constexpr double kFollowMarkerShare = 0.03;
 // time constants of its lags (simulated seconds) and the speed below which the heading is kept
 constexpr double kCentreLagS = 1.0;
 constexpr double kZoomLagS = 1.2;

@@ -54,7 +54,7 @@ void FitClipPlanes(Camera& camera, const engine::Box& region, std::span<const Ve
 /// The cameras of one run's frame sequence. Fixed and orbiting cameras frame the whole region.
 /// The follow camera frames the live vehicles and the overlay's slots, fictitious targets and
 /// goals so that they fill about 75 % of the frame (never beyond 92 %, never a view narrower
-/// than 16 m); it looks from behind and to the side of the swarm's direction of travel, and its
+/// than 12 m); it looks from behind and to the side of the swarm's direction of travel, and its
 /// centre, zoom and heading move smoothly between frames (first-order lags over simulated time,
 /// the centre led by the swarm's mean velocity). Deterministic: the same snapshots give the same
 /// cameras.

@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 std::string Header(const fs::path& png, const std::string& title, const std::string& xlabel,
                    const std::string& ylabel) {
   return "set terminal pngcairo size 960,540 noenhanced font 'DejaVu Sans,11'\n"
-         "set output " + GnuplotQuote(png.filename().string()) + "\nset title " + GnuplotQuote(title) +
+         "set output " +
+         GnuplotQuote(png.filename().string()) + "\nset title " + GnuplotQuote(title) +
          "\nset xlabel " + GnuplotQuote(xlabel) + "\nset ylabel " + GnuplotQuote(ylabel) +
          "\nset grid\n";
 }
@@ -28,8 +29,8 @@ std::string Draw(const fs::path& png, const std::string& data, const std::string
   const std::string stem = png.stem().string();
   const fs::path dat = png.parent_path() / (std::string(".") + stem + ".dat");
   const fs::path gp = png.parent_path() / (std::string(".") + stem + ".gp");
-  if (!HaveGnuplot()) return "gnuplot is not installed (apt-get install gnuplot-nox); no " +
-                             png.filename().string();
+  if (!HaveGnuplot())
+    return "gnuplot is not installed (apt-get install gnuplot-nox); no " + png.filename().string();
   std::string error;
   try {
     WriteFileAtomic(dat, data);
@@ -74,9 +75,10 @@ std::string RunGnuplot(const fs::path& script) {
     return out + "'";
   };
   // in the script's folder, so the files it names are beside it and it can be rerun there
-  const std::string command = "cd " + shell_word(script.parent_path().empty() ? "." : script.parent_path().string()) +
-                              " && gnuplot " + shell_word(script.filename().string()) + " >" +
-                              shell_word(log.filename().string()) + " 2>&1 </dev/null";
+  const std::string command =
+      "cd " + shell_word(script.parent_path().empty() ? "." : script.parent_path().string()) +
+      " && gnuplot " + shell_word(script.filename().string()) + " >" +
+      shell_word(log.filename().string()) + " 2>&1 </dev/null";
   if (std::system(command.c_str()) == 0) {
     std::error_code ec;
     fs::remove(log, ec);
@@ -125,12 +127,24 @@ std::string PlotRun(const RunResult& run, const std::string& scenario_name, cons
   };
   const std::string title = scenario_name + "  (seed " + number("seed") + ", trial " +
                             number("trial") + "): success " + (run.success ? "true" : "false") +
-                            ", " + std::to_string(run.rounds) + " rounds, stop " +
-                            run.stop_reason;
+                            ", " + std::to_string(run.rounds) + " rounds, stop " + run.stop_reason;
   std::string script = Header(png, title, h.over_time ? "simulated time (s)" : "round",
                               h.label.empty() ? run.columns[y] : h.label);
   script += "set key off\n";
   if (h.log_scale) script += "set logscale y\n";
+  if (std::isfinite(h.thesis_x)) {
+    // the thesis's figure: a dashed red line with its label beside it
+    const std::string at = FormatNumber(h.thesis_x);
+    script += "set arrow from " + at + ", graph 0 to " + at +
+              ", graph 1 nohead dashtype 2 lw 2 lc rgb '#c0392b'\n";
+    // wide enough for the mark when the run was quicker than the thesis; the label on the
+    // side of the line with more room
+    const double x_max = std::max(run.rows.back()[x], 1.08 * h.thesis_x);
+    const bool left_half = h.thesis_x < 0.55 * x_max;
+    script += "set label " + GnuplotQuote(h.thesis_label) + " at " + at + ", graph 0.06 " +
+              (left_half ? "left offset 0.6, 0" : "right offset -0.6, 0") + " tc rgb '#c0392b'\n";
+    script += "set xrange [0:" + FormatNumber(x_max) + "]\n";
+  }
   script += std::string("plot DATA using 1:2 with ") + (counts ? "steps" : "lines") +
             " lw 2 lc rgb '#1f6fb4'\n";
   return Draw(png, data, script);
@@ -173,8 +187,8 @@ std::string PlotTrials(const BatchResult& batch, const fs::path& png) {
     ++plotted;
   }
   if (plotted == 0) return "no trial reported " + key + "; nothing to plot";
-  std::string script = Header(png, batch.name + ": " + key + " across trials", key,
-                              "share of trials at most x");
+  std::string script =
+      Header(png, batch.name + ": " + key + " across trials", key, "share of trials at most x");
   script += "set key bottom right\nset yrange [0:1.05]\n" + plot + "\n";
   return Draw(png, data, script);
 }

@@ -201,11 +201,17 @@ TEST(CoverageTest, RemarksOnRangeAndVehicleCount) {
   EXPECT_EQ(all(), "");
 }
 
-/// Runs a scenario given as text through the World: success and the summary by key.
-std::pair<bool, std::map<std::string, SummaryValue>> RunText(const std::string& yaml) {
+/// What a scenario given as text did through the World: success, the summary by key, and what
+/// its plot shows.
+struct TextRun {
+  bool success = false;
+  std::map<std::string, SummaryValue> summary;
+  Headline headline;
+};
+TextRun RunText(const std::string& yaml) {
   const scenarios::Scenario scenario = scenarios::LoadScenarioString(yaml, "text.yaml", {});
   const scenarios::RunResult result = scenarios::RunScenario(scenario);
-  return {result.success, {result.summary.begin(), result.summary.end()}};
+  return {result.success, {result.summary.begin(), result.summary.end()}, result.headline};
 }
 
 TEST(CoverageTest, EndToEndEveryVertexHeldByOneVehicle) {
@@ -233,9 +239,13 @@ TEST(CoverageTest, EndToEndEveryVertexHeldByOneVehicle) {
       "]}}\ncomms: {range: 80}\nsensing: {range: 10}\n"
       "algorithm: {name: coverage, grid: truncated_octahedron}\n"
       "stop: {max_rounds: 400, max_seconds: 3000}\n";
-  const auto [success, summary] = RunText(yaml);
+  const auto [success, summary, headline] = RunText(yaml);
   EXPECT_TRUE(success);
   EXPECT_EQ(std::get<int64_t>(summary.at("vertices")), static_cast<int64_t>(n));
+  // the plot marks the thesis's 17 steps (Table comp1) after this run's consensus
+  EXPECT_EQ(headline.thesis_x,
+            static_cast<double>(std::get<int64_t>(summary.at("consensus_rounds")) + 17));
+  EXPECT_NE(headline.thesis_label.find("17 steps"), std::string::npos);
   EXPECT_EQ(std::get<double>(summary.at("occupancy")), 1.0);
   EXPECT_EQ(std::get<int64_t>(summary.at("shared_vehicles")), 0);
   EXPECT_GT(std::get<double>(summary.at("seconds_to_full")), 0.0);
@@ -249,7 +259,7 @@ TEST(CoverageTest, IntrudersWaitingForFullCoverageSetOffOnceItIsReached) {
       "targets: {intruders: {count: 3, speed: 1, enter: after_coverage}}\n"
       "algorithm: {name: coverage, grid: truncated_octahedron, set: inside, rule: gradient}\n"
       "stop: {max_rounds: 400, max_seconds: 3000}\n";
-  const auto [success, summary] = RunText(yaml);
+  const auto [success, summary, headline] = RunText(yaml);
   ASSERT_TRUE(success);
   const double full_s = std::get<double>(summary.at("seconds_to_full"));
   const auto seen = std::get<std::vector<double>>(summary.at("intruder_first_detect_s"));

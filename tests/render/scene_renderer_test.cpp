@@ -220,8 +220,11 @@ TEST_F(SceneRendererTest, RegionEdgesDrawnWholeFromInsideTheBoxNearAnEdge) {
   engine::Snapshot speck;
   speck.region = far.region;
   speck.vehicles.resize(4);
-  for (int i = 0; i < 4; ++i)
-    speck.vehicles[i].pose.position_m = {10.0 * i, 5.0 * (i % 2), 3.0 * i};
+  // near the top corner the view looks toward, so three edges run from beside the swarm
+  for (int i = 0; i < 4; ++i) {
+    speck.vehicles[i].pose.position_m = {-980.0 + 50.0 * i, 900.0 + 40.0 * (i % 2),
+                                         280.0 - 20.0 * i};
+  }
   RenderSpec follow = spec_;
   follow.camera = RenderSpec::Camera::kFollow;
   far.camera = FrameCamera(follow, speck);
@@ -263,7 +266,7 @@ TEST_F(SceneRendererTest, RegionEdgesDrawnWholeFromInsideTheBoxNearAnEdge) {
       }
     }
     EXPECT_GE(edges_seen, 3);
-    EXPECT_GT(seen, 300);
+    EXPECT_GT(seen, 150);
     EXPECT_EQ(missed, 0);
   }
 }

@@ -1,13 +1,17 @@
 // The frames of real runs, seen through the camera the recorder uses: the follow camera keeps
 // every formation scenario's vehicles large (the tetrahedron at least a third of the frame's
 // height) and inside every frame and moves smoothly, and a formation scenario's default camera
-// is the follow camera.
+// is the follow camera. Frames repeat byte for byte for a scenario and seed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "engine/world.h"
 #include "render/camera.h"
@@ -90,6 +94,44 @@ INSTANTIATE_TEST_SUITE_P(Formations, FollowFramesTest,
                          ::testing::Values("formation_tetrahedron_4", "formation_3d_5",
                                            "formation_anonymous_5", "formation_anonymous_6",
                                            "formation_edge_6", "formation_random_6"));
+
+std::string ReadBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+TEST(FramesTest, FramesAreBitIdenticalForAScenarioAndSeedWhateverTheThreads) {
+  // the follow camera keeps state from frame to frame; the frames still repeat byte for byte
+  Warnings warnings;
+  const Scenario scenario = LoadScenarioFile(
+      ScenarioPath("formation_tetrahedron_4"),
+      {"render.enabled=true", "render.size=[320, 180]", "stop.max_seconds=4"}, &warnings);
+  const auto root = std::filesystem::temp_directory_path() / "swarm3d_frames_identical";
+  std::filesystem::remove_all(root);
+  std::vector<std::filesystem::path> dirs;
+  for (unsigned threads : {1u, 2u, 1u}) {
+    RunOptions options;
+    options.frames_dir = (root / std::to_string(dirs.size())).string();
+    options.threads = threads;
+    const RunResult result = RunScenario(scenario, options);
+    EXPECT_GT(result.frames_written, 5);
+    dirs.emplace_back(options.frames_dir);
+  }
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dirs[0])) {
+    const std::string first = ReadBytes(entry.path());
+    ASSERT_FALSE(first.empty());
+    for (size_t k = 1; k < dirs.size(); ++k) {
+      EXPECT_EQ(ReadBytes(dirs[k] / entry.path().filename()), first)
+          << entry.path().filename() << " differs in run " << k;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 5);
+  std::filesystem::remove_all(root);
+}
 
 TEST(FramesTest, OnlyFormationsDefaultToTheFollowCamera) {
   Warnings warnings;

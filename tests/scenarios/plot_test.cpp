@@ -1,13 +1,14 @@
 // Run and batch plots: gnuplot draws the headline metric into a PNG of the expected size, the
 // scratch files go, and paths with quotes survive. Skipped where gnuplot is not installed.
 #include "scenarios/plot.h"
-#include "tests/scenarios/test_dir.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <string>
+
+#include "tests/scenarios/test_dir.h"
 
 #ifdef SWARM3D_HAVE_RENDER
 #include "render/png_writer.h"
@@ -75,6 +76,32 @@ TEST_F(PlotTest, RunPlotIsAPngAndLeavesNoScratchFiles) {
   EXPECT_EQ(PlotRun(CoverageLikeRun(), "cov_scenario", dir_ / "metrics.png"), "");
   ExpectOnly("metrics.png");
 }
+
+#ifdef SWARM3D_HAVE_RENDER
+// pixels of the thesis mark's red (#c0392b)
+int RedPixels(const fs::path& png) {
+  const render::Image image = render::ReadPng(png.string());
+  int red = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const uint8_t* p = image.Pixel(x, y);
+      red += p[0] > 150 && p[1] < 90 && p[2] < 80 ? 1 : 0;
+    }
+  }
+  return red;
+}
+
+TEST_F(PlotTest, TheThesisFigureIsMarkedWhereThereIsOne) {
+  RunResult r = CoverageLikeRun();
+  EXPECT_EQ(PlotRun(r, "cov", dir_ / "metrics.png"), "");
+  EXPECT_EQ(RedPixels(dir_ / "metrics.png"), 0);
+  // beyond the run's last round: the x axis widens to show it
+  r.headline.thesis_x = 28;
+  r.headline.thesis_label = "thesis: full after 17 steps";
+  EXPECT_EQ(PlotRun(r, "cov", dir_ / "metrics.png"), "");
+  EXPECT_GT(RedPixels(dir_ / "metrics.png"), 200);  // a dashed line across the plot and its label
+}
+#endif
 
 TEST_F(PlotTest, RunWithoutTheHeadlineColumnSaysWhy) {
   RunResult r = CoverageLikeRun();
