@@ -124,8 +124,7 @@ void SearchAgent::StartRound(const Observation& observation, bool arrived) {
       grid_seed_m_ = ConsensusAverage(grid_seed_m_, seeds);
       for (const SearchMessage* s : messages) grid_id_ = std::min(grid_id_, s->grid_id);
       lattice_ = Lattice(config_.grid, context_.sensing_range_m, GridFrame{grid_seed_m_});
-      const bool agreed =
-          LocallyAgreed(before, grid_seed_m_, seeds, config_.agreement_tolerance_m);
+      const bool agreed = LocallyAgreed(before, grid_seed_m_, seeds, config_.agreement_tolerance_m);
       agreed_rounds_ = agreed ? agreed_rounds_ + 1 : 0;
     }
     if (agreed_rounds_ >= config_.agreement_rounds) {
@@ -437,10 +436,10 @@ Overlay SearchAlgorithm::Draw(const engine::Snapshot&) const {
   Overlay overlay;
   for (const Vec3& p : drawn_vacant_m_) overlay.points.push_back({p, OverlayPoint::Style::kVacant});
   for (const Vec3& p : drawn_visited_m_) {
-    overlay.points.push_back({p, OverlayPoint::Style::kOccupied});
+    overlay.points.push_back({p, OverlayPoint::Style::kVisited});
   }
   overlay.Label(OverlayPoint::Style::kVacant, "vertex not visited");
-  overlay.Label(OverlayPoint::Style::kOccupied, "vertex visited");
+  overlay.Label(OverlayPoint::Style::kVisited, "vertex visited");
   overlay.headline =
       "targets " + std::to_string(targets_found_) + "/" + std::to_string(targets_total_);
   return overlay;

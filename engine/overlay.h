@@ -14,9 +14,9 @@ namespace swarm3d::engine {
 struct OverlayPoint {
   /// How a point is drawn (over everything else): kVacant a small grey dot, kOccupied a teal
   /// ring and kSlot a violet ring, both visible around a vehicle on them, kGoal a yellow dot,
-  /// kFictitious a small white dot.
-  enum class Style { kVacant, kOccupied, kSlot, kGoal, kFictitious };
-  static constexpr size_t kStyleCount = 5;
+  /// kFictitious a small white dot, kVisited a small teal dot (a vertex a search has seen).
+  enum class Style { kVacant, kOccupied, kSlot, kGoal, kFictitious, kVisited };
+  static constexpr size_t kStyleCount = 6;
   Vec3 position_m;
   Style style = Style::kVacant;
 };

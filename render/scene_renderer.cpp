@@ -86,6 +86,8 @@ Rgb StyleColour(engine::OverlayPoint::Style style) {
       return palette::kGoal;
     case engine::OverlayPoint::Style::kFictitious:
       return palette::kFictitious;
+    case engine::OverlayPoint::Style::kVisited:
+      return palette::kOccupied;
   }
   return palette::kVacant;
 }
@@ -151,7 +153,8 @@ std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot, const engine::
   if (spec.show_grid) {
     // in Style order, each named by the algorithm when it says what the style means
     static constexpr const char* kGeneric[engine::OverlayPoint::kStyleCount] = {
-        "vertex vacant", "vertex occupied", "formation slot", "goal", "fictitious target"};
+        "vertex vacant", "vertex occupied",   "formation slot",
+        "goal",          "fictitious target", "vertex visited"};
     std::array<bool, engine::OverlayPoint::kStyleCount> drawn{};
     for (const auto& p : overlay.points) drawn[static_cast<size_t>(p.style)] = true;
     for (size_t k = 0; k < drawn.size(); ++k) {
@@ -311,8 +314,8 @@ void SceneRenderer::DrawMeshes(const std::vector<float>& instances, bool water) 
 
 void SceneRenderer::DrawMarks(const engine::Overlay& overlay, double marker_m) {
   // last and over everything, so a vehicle on a vertex never hides its mark: vacant vertices as
-  // dots, occupied vertices and slots as rings about their vehicles, goals and fictitious targets
-  // as small dots
+  // dots, occupied vertices and slots as rings about their vehicles, goals, fictitious targets and
+  // visited vertices as small dots
   std::vector<float>& dots = discs_;
   std::vector<float>& rings = rings_;
   dots.clear();
@@ -334,6 +337,9 @@ void SceneRenderer::DrawMarks(const engine::Overlay& overlay, double marker_m) {
         break;
       case engine::OverlayPoint::Style::kFictitious:
         AddSphere(dots, p.position_m, 0.22 * marker_m, colour, 1.0f);
+        break;
+      case engine::OverlayPoint::Style::kVisited:
+        AddSphere(dots, p.position_m, 0.3 * marker_m, colour, 1.0f);
         break;
     }
   }

@@ -428,17 +428,17 @@ TEST(LegendTest, TheAlgorithmAndTheProfileNameTheEntries) {
   spec.vehicle_label = "fixed_wing";
   engine::Overlay overlay;
   overlay.points.push_back({{0, 0, 0}, engine::OverlayPoint::Style::kVacant});
-  overlay.points.push_back({{1, 0, 0}, engine::OverlayPoint::Style::kOccupied});
+  overlay.points.push_back({{1, 0, 0}, engine::OverlayPoint::Style::kVisited});
   overlay.points.push_back({{2, 0, 0}, engine::OverlayPoint::Style::kFictitious});
   overlay.Label(engine::OverlayPoint::Style::kVacant, "vertex not visited");
-  overlay.Label(engine::OverlayPoint::Style::kOccupied, "vertex visited");
   const auto legend = Legend(s, overlay, spec);
   std::vector<std::string> labels;
   for (const auto& entry : legend) labels.push_back(entry.label);
+  // in style order; a style the algorithm does not name keeps its generic name
   EXPECT_EQ(labels, (std::vector<std::string>{"fixed wing UAV", "target not found", "target found",
-                                              "vertex not visited", "vertex visited",
-                                              "fictitious target"}));
-  EXPECT_EQ(legend[4].colour.g, palette::kOccupied.g);
+                                              "vertex not visited", "fictitious target",
+                                              "vertex visited"}));
+  EXPECT_EQ(legend[5].colour.g, palette::kOccupied.g);
 }
 
 }  // namespace
