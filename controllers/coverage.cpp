@@ -231,8 +231,8 @@ Headline CoverageAlgorithm::HeadlineMetric() const {
   if (consensus_rounds_ >= 0) {
     const int steps = ThesisCoverageSteps(params_.grid);
     headline.thesis_x = static_cast<double>(consensus_rounds_ + steps);
-    headline.thesis_label = "thesis: full " + std::to_string(steps) +
-                            " steps after consensus (Table comp1, 100 sensors)";
+    headline.thesis_label =
+        "thesis: full " + std::to_string(steps) + " steps after consensus (Table comp1)";
   }
   return headline;
 }

@@ -246,8 +246,9 @@ class CoverageAlgorithm : public Algorithm {
   std::vector<OverlayPoint> overlay_;
 };
 
-/// Steps to full coverage the thesis measured on this grid (ch. 2, Table comp1: 100 sensors,
-/// truncated octahedron 17, cube 28, hexagonal prism 23, rhombic dodecahedron 22).
+/// Steps to full coverage the thesis measured on this grid (ch. 2, Table comp1, one region:
+/// truncated octahedron 17 on 100 vertices, cube 28 on 172, hexagonal prism 23 on 140,
+/// rhombic dodecahedron 22 on 142).
 int ThesisCoverageSteps(GridKind grid);
 
 /// Parses "exclusive" / "literal" / "gradient".

@@ -17,6 +17,7 @@ struct OverlayPoint {
   /// kFictitious a small white dot, kVisited a small teal dot (a vertex a search has seen).
   enum class Style { kVacant, kOccupied, kSlot, kGoal, kFictitious, kVisited };
   static constexpr size_t kStyleCount = 6;
+  static_assert(static_cast<size_t>(Style::kVisited) + 1 == kStyleCount);
   Vec3 position_m;
   Style style = Style::kVacant;
 };

@@ -245,7 +245,9 @@ Camera CameraRig::Follow(const engine::Snapshot& snapshot, const engine::Overlay
   }
   const Vec3 aim_m = 0.5 * (lo + hi);
 
-  // the lags: each moves its share of the way in the simulated time since the last frame
+  // the lags: each moves its share of the way in the simulated time since the last frame (a
+  // snapshot from before the last frame starts the camera afresh)
+  if (started_ && snapshot.time_s < time_s_) started_ = false;
   const bool first = !started_;
   const double dt_s = first ? 0.0 : snapshot.time_s - time_s_;
   const double centre_step = first ? 1.0 : LagStep(dt_s, kCentreLagS);

@@ -52,9 +52,10 @@ void FitClipPlanes(Camera& camera, const engine::Box& region, std::span<const Ve
                    double pad_m);
 
 /// The cameras of one run's frame sequence. Fixed and orbiting cameras frame the whole region.
-/// The follow camera frames the live vehicles and the overlay's slots, fictitious targets and
-/// goals so that they fill about 75 % of the frame (never beyond 92 %, never a view narrower
-/// than 12 m); it looks from behind and to the side of the swarm's direction of travel, and its
+/// The follow camera frames the live vehicles so that they fill about 75 % of the frame (never
+/// beyond 92 %, never a view narrower than 12 m), widened for the overlay's slots, fictitious
+/// targets and goals up to 1.15× (so these may lie beyond the frame while the vehicles turn
+/// toward them); it looks from behind and to the side of the swarm's direction of travel, and its
 /// centre, zoom and heading move smoothly between frames (first-order lags over simulated time,
 /// the centre led by the swarm's mean velocity). Deterministic: the same snapshots give the same
 /// cameras.

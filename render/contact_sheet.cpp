@@ -56,6 +56,7 @@ void Blit(Image& sheet, const Image& tile, int x0, int y0) {
 std::vector<int> ContactSheetFrames(int frame_count, int cells) {
   std::vector<int> frames;
   if (frame_count <= 0 || cells <= 0) return frames;
+  if (cells == 1) return {frame_count};  // the last: where the run ended
   if (frame_count <= cells) {
     for (int k = 1; k <= frame_count; ++k) frames.push_back(k);
     return frames;
@@ -69,8 +70,12 @@ std::vector<int> ContactSheetFrames(int frame_count, int cells) {
 }
 
 void WriteContactSheet(const std::string& frames_dir, const std::vector<std::string>& captions,
-                       const std::string& title, const std::string& out_png) {
-  const std::vector<int> chosen = ContactSheetFrames(static_cast<int>(captions.size()));
+                       int frames, const std::string& title, const std::string& out_png) {
+  if (static_cast<size_t>(std::max(frames, 0)) > captions.size()) {
+    throw std::runtime_error("contact sheet: " + std::to_string(frames) + " frames but only " +
+                             std::to_string(captions.size()) + " captions");
+  }
+  const std::vector<int> chosen = ContactSheetFrames(frames);
   if (chosen.empty()) return;
   std::vector<Image> tiles;
   for (int index : chosen) {
@@ -92,7 +97,7 @@ void WriteContactSheet(const std::string& frames_dir, const std::vector<std::str
   const Rgb dim{0.62f, 0.67f, 0.76f};
   title_font.DrawText(sheet, kGapPx, kGapPx,
                       title + "  \u00b7  " + std::to_string(chosen.size()) + " of " +
-                          std::to_string(captions.size()) + " frames",
+                          std::to_string(frames) + " frames",
                       text);
   for (size_t k = 0; k < tiles.size(); ++k) {
     const int column = static_cast<int>(k) % columns;

@@ -15,10 +15,11 @@ inline constexpr int kContactSheetCells = 12;
 /// `cells` evenly spaced from the first to the last.
 std::vector<int> ContactSheetFrames(int frame_count, int cells = kContactSheetCells);
 
-/// Writes out_png from frames_dir/frame_NNNNNN.png: captions[i] is frame i + 1's ("round 40 ·
-/// t = 12.0 s"), title heads the sheet. Throws std::runtime_error naming the file that cannot be
-/// read or written; writes nothing when there are no frames.
+/// Writes out_png from the first `frames` of frames_dir/frame_NNNNNN.png: captions[i] is frame
+/// i + 1's ("round 40 · t = 12.0 s"), title heads the sheet. Throws std::runtime_error naming the
+/// file that cannot be read or written, or when captions are fewer than frames; writes nothing
+/// when there are no frames.
 void WriteContactSheet(const std::string& frames_dir, const std::vector<std::string>& captions,
-                       const std::string& title, const std::string& out_png);
+                       int frames, const std::string& title, const std::string& out_png);
 
 }  // namespace swarm3d::render

@@ -10,14 +10,14 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <thread>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "controllers/registry.h"
 #include "scenarios/cli.h"
-#include "scenarios/interrupt.h"
 #include "scenarios/commands.h"
+#include "scenarios/interrupt.h"
 #include "scenarios/loader.h"
 #include "scenarios/output.h"
 #include "scenarios/output_dir.h"
@@ -85,11 +85,16 @@ class ProgressLine {
 
 std::string KindName(const controllers::ParamSpec& spec) {
   switch (spec.kind) {
-    case controllers::ParamKind::kBool: return "bool";
-    case controllers::ParamKind::kInt: return "int";
-    case controllers::ParamKind::kNumber: return "number";
-    case controllers::ParamKind::kChoice: return "choice";
-    case controllers::ParamKind::kNumberList: return "list";
+    case controllers::ParamKind::kBool:
+      return "bool";
+    case controllers::ParamKind::kInt:
+      return "int";
+    case controllers::ParamKind::kNumber:
+      return "number";
+    case controllers::ParamKind::kChoice:
+      return "choice";
+    case controllers::ParamKind::kNumberList:
+      return "list";
   }
   return "?";
 }
@@ -184,7 +189,6 @@ void PrintAlgorithmsJson(std::ostream& out) {
   json.EndArray();
   out << json.str();
 }
-
 
 }  // namespace
 
@@ -289,6 +293,7 @@ int CmdRun(int argc, char** argv) {
   }
   progress.End();
   if (!result.video_message.empty() && !quiet) std::cerr << result.video_message << '\n';
+  if (!result.sheet_message.empty()) std::cerr << "swarm3d run: " << result.sheet_message << '\n';
 
   // outputs, then the folder swapped into place
   try {
@@ -299,8 +304,9 @@ int CmdRun(int argc, char** argv) {
     return 1;
   }
   std::ostringstream line;
-  line << "swarm3d: wrote " << DisplayDir(dir) << " (success " << (result.success ? "true" : "false")
-       << ", " << result.rounds << " rounds, " << FormatNumber(std::round(result.sim_time_s * 100) / 100)
+  line << "swarm3d: wrote " << DisplayDir(dir) << " (success "
+       << (result.success ? "true" : "false") << ", " << result.rounds << " rounds, "
+       << FormatNumber(std::round(result.sim_time_s * 100) / 100)
        << " s simulated, stop: " << result.stop_reason;
   if (result.frames_written > 0) line << ", " << result.frames_written << " frames";
   line << ")\n";

@@ -10,8 +10,8 @@
 #include "controllers/registry.h"
 #include "engine/world.h"
 #ifdef SWARM3D_HAVE_RENDER
-#include "render/frame_recorder.h"
 #include "render/contact_sheet.h"
+#include "render/frame_recorder.h"
 #include "render/video.h"
 #endif
 
@@ -86,23 +86,29 @@ class Frames {
   uint64_t last_tick() const { return last_tick_; }
 
   /// Waits for the writes; encodes the video when asked. Returns frames written.
-  int Finish(std::string& video_message) {
+  int Finish(std::string& video_message, std::string& sheet_message) {
 #ifdef SWARM3D_HAVE_RENDER
     if (!recorder_) return 0;
     const int frames = recorder_->Finish();
     if (render_.video && !video_path_.empty()) {
       // time-based frames play in real time; round-based ones at a steady 25 fps
-      const double fps = render_.every_seconds > 0
-                             ? std::clamp(1.0 / render_.every_seconds, 1.0, 60.0)
-                             : 25.0;
+      const double fps =
+          render_.every_seconds > 0 ? std::clamp(1.0 / render_.every_seconds, 1.0, 60.0) : 25.0;
       render::EncodeVideo(frames_dir_, video_path_, fps, video_message);
     }
+    // like the video, a sheet that cannot be made is said and the run is kept
     if (render_.contact_sheet && !sheet_path_.empty()) {
-      render::WriteContactSheet(frames_dir_, recorder_->Captions(), scenario_name_, sheet_path_);
+      try {
+        render::WriteContactSheet(frames_dir_, recorder_->Captions(), frames, scenario_name_,
+                                  sheet_path_);
+      } catch (const std::exception& e) {
+        sheet_message = std::string("no contact sheet: ") + e.what();
+      }
     }
     return frames;
 #else
     (void)video_message;
+    (void)sheet_message;
     return 0;
 #endif
   }
@@ -140,11 +146,20 @@ controllers::RunContext RunContextOf(const Scenario& scenario) {
 const controllers::Summary& CommonSummaryPrototype() {
   // the keys RunScenario writes below, in its order (runner_test holds the two together)
   static const controllers::Summary kPrototype = {
-      {"scenario", std::string()},   {"seed", int64_t{0}},          {"trial", int64_t{0}},
-      {"version", std::string()},    {"success", false},            {"rounds", int64_t{0}},
-      {"sim_time_s", 0.0},           {"wall_time_s", 0.0},          {"path_length_m", 0.0},
-      {"collisions", int64_t{0}},    {"wall_contacts", int64_t{0}}, {"min_separation_m", 0.0},
-      {"round_timeouts", int64_t{0}}, {"stop_reason", std::string()},
+      {"scenario", std::string()},
+      {"seed", int64_t{0}},
+      {"trial", int64_t{0}},
+      {"version", std::string()},
+      {"success", false},
+      {"rounds", int64_t{0}},
+      {"sim_time_s", 0.0},
+      {"wall_time_s", 0.0},
+      {"path_length_m", 0.0},
+      {"collisions", int64_t{0}},
+      {"wall_contacts", int64_t{0}},
+      {"min_separation_m", 0.0},
+      {"round_timeouts", int64_t{0}},
+      {"stop_reason", std::string()},
   };
   return kPrototype;
 }
@@ -276,7 +291,7 @@ struct ScenarioRun::Impl {
     if (frames.active() && frames.last_tick() != world.tick()) {
       frames.Capture(world.snapshot(), *algorithm);
     }
-    result.frames_written = frames.Finish(result.video_message);
+    result.frames_written = frames.Finish(result.video_message, result.sheet_message);
 
     const engine::WorldConfig& config = scenario.world;
     const engine::Snapshot& end = world.snapshot();
@@ -289,12 +304,11 @@ struct ScenarioRun::Impl {
     result.state_hash = world.StateHash();
 
     // no two vehicles ever within proximity range: the range less two radii bounds the gap
-    const double no_pair_m =
-        (config.sensing.proximity_range_m > 0.0
-             ? config.sensing.proximity_range_m
-             : engine::DefaultProximityRange(config.profile,
-                                             config.avoidance.separation_margin_m)) -
-        2.0 * config.profile.radius_m;
+    const double no_pair_m = (config.sensing.proximity_range_m > 0.0
+                                  ? config.sensing.proximity_range_m
+                                  : engine::DefaultProximityRange(
+                                        config.profile, config.avoidance.separation_margin_m)) -
+                             2.0 * config.profile.radius_m;
     // summary.json: the common keys of DESIGN.md, then the algorithm's
     result.summary = {
         {"scenario", scenario.name},

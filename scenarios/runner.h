@@ -46,9 +46,9 @@ struct RunOptions {
 
 /// Everything a run produced, in memory.
 struct RunResult {
-  std::vector<std::string> columns;        ///< metrics.csv header: common columns, then the algorithm's
-  std::vector<std::vector<double>> rows;   ///< one per recorded round
-  controllers::Summary summary;            ///< summary.json entries: common keys, then the algorithm's
+  std::vector<std::string> columns;  ///< metrics.csv header: common columns, then the algorithm's
+  std::vector<std::vector<double>> rows;  ///< one per recorded round
+  controllers::Summary summary;  ///< summary.json entries: common keys, then the algorithm's
   bool success = false;
   uint64_t rounds = 0;
   double sim_time_s = 0.0;
@@ -59,6 +59,7 @@ struct RunResult {
   uint64_t state_hash = 0;  ///< World::StateHash() at the end
   int frames_written = 0;
   std::string video_message;  ///< what became of the video, when one was asked for
+  std::string sheet_message;  ///< why there is no contact sheet, when one was asked for ("" = made)
   controllers::Headline headline;  ///< what the run's plot shows
 };
 

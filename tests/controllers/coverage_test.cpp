@@ -201,6 +201,14 @@ TEST(CoverageTest, RemarksOnRangeAndVehicleCount) {
   EXPECT_EQ(all(), "");
 }
 
+TEST(CoverageTest, ThesisStepsAreTableComp1s) {
+  // thesis ch. 2, Table comp1: steps to full coverage of one region on each grid
+  EXPECT_EQ(ThesisCoverageSteps(GridKind::kTruncatedOctahedron), 17);
+  EXPECT_EQ(ThesisCoverageSteps(GridKind::kCube), 28);
+  EXPECT_EQ(ThesisCoverageSteps(GridKind::kHexagonalPrism), 23);
+  EXPECT_EQ(ThesisCoverageSteps(GridKind::kRhombicDodecahedron), 22);
+}
+
 /// What a scenario given as text did through the World: success, the summary by key, and what
 /// its plot shows.
 struct TextRun {

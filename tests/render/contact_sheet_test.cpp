@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/png_writer.h"
+#include "tests/scenarios/test_dir.h"
 
 namespace swarm3d::render {
 namespace {
@@ -20,6 +21,7 @@ TEST(ContactSheetTest, PicksTwelveEvenlySpacedFramesWithTheFirstAndTheLast) {
   EXPECT_EQ(ContactSheetFrames(0), std::vector<int>{});
   EXPECT_EQ(ContactSheetFrames(3), (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(ContactSheetFrames(12).size(), 12u);
+  EXPECT_EQ(ContactSheetFrames(7, 1), std::vector<int>{7});
   const std::vector<int> hundred = ContactSheetFrames(100);
   ASSERT_EQ(hundred.size(), 12u);
   EXPECT_EQ(hundred.front(), 1);
@@ -61,7 +63,7 @@ TEST_F(ContactSheetFilesTest, EachCellHoldsItsFrameShrunkUnderItsCaption) {
   std::vector<std::string> captions;
   WriteFrames(20, captions);
   const std::string sheet_path = (dir_ / "frames.png").string();
-  WriteContactSheet(dir_.string(), captions, "test", sheet_path);
+  WriteContactSheet(dir_.string(), captions, 20, "test", sheet_path);
   const Image sheet = ReadPng(sheet_path);
   // 4 columns of 50 px thumbnails (a quarter of 200) with 5 gaps of 8 px
   EXPECT_EQ(sheet.width, 4 * 50 + 5 * 8);
@@ -94,12 +96,16 @@ TEST_F(ContactSheetFilesTest, AMissingFrameIsAnErrorNamingIt) {
   WriteFrames(5, captions);
   fs::remove(dir_ / FrameFileName(3));
   try {
-    WriteContactSheet(dir_.string(), captions, "test", (dir_ / "frames.png").string());
+    WriteContactSheet(dir_.string(), captions, 5, "test", (dir_ / "frames.png").string());
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("frame_000003.png"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir_ / "frames.png"));
+  // more frames than captions is refused, not read past
+  EXPECT_THROW(
+      WriteContactSheet(dir_.string(), captions, 6, "test", (dir_ / "frames.png").string()),
+      std::runtime_error);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "render/camera.h"
 #include "scenarios/loader.h"
 #include "scenarios/runner.h"
+#include "tests/scenarios/test_dir.h"
 
 namespace swarm3d::scenarios {
 namespace {
@@ -108,15 +109,17 @@ TEST(FramesTest, FramesAreBitIdenticalForAScenarioAndSeedWhateverTheThreads) {
   const Scenario scenario = LoadScenarioFile(
       ScenarioPath("formation_tetrahedron_4"),
       {"render.enabled=true", "render.size=[320, 180]", "stop.max_seconds=4"}, &warnings);
-  const auto root = std::filesystem::temp_directory_path() / "swarm3d_frames_identical";
-  std::filesystem::remove_all(root);
+  const auto root = test_support::FreshTestDir("swarm3d_frames_identical_");
   std::vector<std::filesystem::path> dirs;
+  std::vector<RunResult> results;
   for (unsigned threads : {1u, 2u, 1u}) {
     RunOptions options;
     options.frames_dir = (root / std::to_string(dirs.size())).string();
     options.threads = threads;
-    const RunResult result = RunScenario(scenario, options);
-    EXPECT_GT(result.frames_written, 5);
+    results.push_back(RunScenario(scenario, options));
+    EXPECT_GT(results.back().frames_written, 5);
+    EXPECT_EQ(results.back().frames_written, results.front().frames_written);
+    EXPECT_EQ(results.back().state_hash, results.front().state_hash);
     dirs.emplace_back(options.frames_dir);
   }
   int compared = 0;
@@ -129,7 +132,7 @@ TEST(FramesTest, FramesAreBitIdenticalForAScenarioAndSeedWhateverTheThreads) {
     }
     ++compared;
   }
-  EXPECT_GT(compared, 5);
+  EXPECT_EQ(compared, results.front().frames_written);
   std::filesystem::remove_all(root);
 }
 
