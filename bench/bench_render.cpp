@@ -4,6 +4,7 @@
 // its own threads, so each case also reports cpu_ms: the process's CPU time (all threads) per
 // frame, which a busy machine distorts less than the wall time.
 #include <benchmark/benchmark.h>
+#include <png.h>
 
 #include <algorithm>
 #include <cmath>
@@ -54,13 +55,15 @@ Scene MakeScene(int n, double region_m = 100, double sensing_m = 8, double comm_
   // links: pairs within the comm range, found through a grid of cells one range wide
   s.comm_range_m = comm_m;
   const int cells_per_side = static_cast<int>(std::ceil(region_m / comm_m)) + 1;
-  std::vector<std::vector<uint32_t>> cells(static_cast<size_t>(cells_per_side * cells_per_side * cells_per_side));
+  std::vector<std::vector<uint32_t>> cells(
+      static_cast<size_t>(cells_per_side * cells_per_side * cells_per_side));
   auto cell_of = [&](const engine::Vec3& p, int d) {
     return std::clamp(static_cast<int>(p[d] / s.comm_range_m), 0, cells_per_side - 1);
   };
   for (const auto& v : s.vehicles) {
     const engine::Vec3& p = v.pose.position_m;
-    cells[static_cast<size_t>((cell_of(p, 0) * cells_per_side + cell_of(p, 1)) * cells_per_side + cell_of(p, 2))]
+    cells[static_cast<size_t>((cell_of(p, 0) * cells_per_side + cell_of(p, 1)) * cells_per_side +
+                              cell_of(p, 2))]
         .push_back(v.id.value);
   }
   for (const auto& v : s.vehicles) {
@@ -69,8 +72,11 @@ Scene MakeScene(int n, double region_m = 100, double sensing_m = 8, double comm_
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
           const int cx = cell_of(p, 0) + dx, cy = cell_of(p, 1) + dy, cz = cell_of(p, 2) + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= cells_per_side || cy >= cells_per_side || cz >= cells_per_side) continue;
-          for (uint32_t j : cells[static_cast<size_t>((cx * cells_per_side + cy) * cells_per_side + cz)]) {
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= cells_per_side || cy >= cells_per_side ||
+              cz >= cells_per_side)
+            continue;
+          for (uint32_t j :
+               cells[static_cast<size_t>((cx * cells_per_side + cy) * cells_per_side + cz)]) {
             if (j > v.id.value &&
                 engine::Distance(p, s.vehicles[j].pose.position_m) < s.comm_range_m) {
               s.links.emplace_back(v.id.value, j);
@@ -202,7 +208,8 @@ void BM_Hud(benchmark::State& state) {
   render::TextOverlay body(render::kDefaultFontPath, 17);
   for (auto _ : state) {
     render::Image image = frame;
-    render::DrawHud(image, title, body, "coverage_to", {"round 12  ·  t = 34.50 s", "occupancy 87.0 %"},
+    render::DrawHud(image, title, body, "coverage_to",
+                    {"round 12  ·  t = 34.50 s", "occupancy 87.0 %"},
                     render::Legend(scene.snapshot, scene.overlay, scene.spec));
     benchmark::DoNotOptimize(image.rgb.data());
   }
@@ -220,6 +227,44 @@ void BM_EncodePng(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_EncodePng)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// libpng's fast mode (zlib level 3, no filter): what frames were written with before libdeflate
+void WriteLibpngFast(const std::string& path, const render::Image& image) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB;
+  png.flags = PNG_IMAGE_FLAG_FAST;
+  png_image_write_to_file(&png, path.c_str(), 0, image.rgb.data(), 0, nullptr);
+  png_image_free(&png);
+}
+
+// a real frame of the coverage demo (the README's), encoded by libpng's fast mode (0) and by
+// libdeflate at level/filter: 1 L1 sub, 2 L1 none (the default), 3 L1 up, 4 L2 sub, 5 L4 sub,
+// 6 L6 sub; bytes is the file's size
+void BM_EncodeCoverageFrame(benchmark::State& state) {
+  const render::Image frame = render::ReadPng(SWARM3D_SOURCE_DIR "/docs/coverage_frame.png");
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "swarm3d_bench_encode.png").string();
+  const int variant = static_cast<int>(state.range(0));
+  static constexpr render::PngOptions kOptions[] = {
+      {1, render::PngOptions::kNone}, {1, render::PngOptions::kSub}, {1, render::PngOptions::kNone},
+      {1, render::PngOptions::kUp},   {2, render::PngOptions::kSub}, {4, render::PngOptions::kSub},
+      {6, render::PngOptions::kSub}};
+  const double start_ms = ProcessCpuMs();
+  for (auto _ : state) {
+    if (variant == 0) {
+      WriteLibpngFast(path, frame);
+    } else {
+      render::WritePng(path, frame, kOptions[variant]);
+    }
+  }
+  ReportCpu(state, start_ms);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_EncodeCoverageFrame)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -19,6 +19,9 @@ find_package(NLopt REQUIRED CONFIG)
 
 if(SWARM3D_BUILD_RENDER)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  # libdeflate compresses the frames' PNGs several times faster than zlib for the same size
+  # (bench_render's BM_EncodePng); libpng still reads them
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
   find_package(Freetype REQUIRED)
 endif()
 # Open MPI (Debian's libopenmpi-dev) spreads batch, tune and reproduce over the ranks of an MPI

@@ -15,6 +15,6 @@ add_library(swarm3d_render STATIC
 )
 target_link_libraries(swarm3d_render
   PUBLIC swarm3d::core
-  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype Threads::Threads)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBDEFLATE PNG::PNG Freetype::Freetype Threads::Threads)
 target_compile_definitions(swarm3d_render PRIVATE SWARM3D_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_library(swarm3d::render ALIAS swarm3d_render)

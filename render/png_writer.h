@@ -1,5 +1,5 @@
-// RGB images and their PNG files (libpng), and a writer thread with a bounded queue so frames
-// are encoded off the simulation thread.
+// RGB images and their PNG files (written with libdeflate, read with libpng), and a writer thread
+// with a bounded queue so frames are encoded off the simulation thread.
 #pragma once
 
 #include <condition_variable>
@@ -26,8 +26,19 @@ struct Image {
   }
 };
 
-/// Writes image as an RGB PNG at path; throws std::runtime_error naming the file on failure.
-void WritePng(const std::string& path, const Image& image);
+/// How frames are compressed. The default is what bench_render measured fastest on the coverage
+/// demo's frames for about their libpng size (BM_EncodePng).
+struct PngOptions {
+  enum Filter { kNone = 0, kSub = 1, kUp = 2 };  ///< the PNG row filter used on every row
+  int level = 1;                                 ///< libdeflate's level, 1 (fast) … 12
+  int filter = kNone;
+};
+
+/// The PNG file of an RGB image: 8-bit RGB, one IDAT compressed by libdeflate.
+std::vector<uint8_t> EncodePng(const Image& image, const PngOptions& options = {});
+/// Writes image as an RGB PNG at path; throws std::runtime_error naming the file on failure
+/// (and leaves no partial file).
+void WritePng(const std::string& path, const Image& image, const PngOptions& options = {});
 /// Reads a PNG (any format libpng reads) as RGB; throws std::runtime_error naming the file.
 Image ReadPng(const std::string& path);
 /// The file name of frame index (1-based): frame_000001.png.
@@ -44,7 +55,8 @@ class PngWriterQueue {
 
   /// Queues image for path; throws the first write error seen so far, if any.
   void Push(std::string path, Image image);
-  /// Waits until every queued image is written; throws the first write error. Returns files written.
+  /// Waits until every queued image is written; throws the first write error. Returns files
+  /// written.
   int Finish();
   /// An image already written, to reuse its pixel buffer (saves a fresh allocation and its page
   /// faults per frame); an empty image when none is spare.

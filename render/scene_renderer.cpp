@@ -496,8 +496,10 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
               palette::kLink, link_alpha, link_alpha);
     }
   }
-  // llvmpipe draws wide lines as triangles: dense line sets stay one pixel wide
-  DrawLines(faded, faded.size() / kLineFloats > 40000 ? 1.0f : line_px);
+  // llvmpipe draws wide lines as triangles: more than a thousand trail and link segments stay
+  // one pixel wide (on the coverage demo, 1.33 px links and trails cost about a tenth of the
+  // frames' time)
+  DrawLines(faded, faded.size() / kLineFloats > 2000 ? 1.0f : line_px);
   if (spec.show_sensing && snapshot.sensing_range_m > 0 && detail) {
     // many overlapping shells thin out, so the middle of a swarm does not turn into fog
     const auto shell_alpha = static_cast<float>(

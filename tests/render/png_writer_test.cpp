@@ -1,9 +1,12 @@
-// PNG round trips through libpng, frame names, and the writer thread's queue and errors.
+// PNG round trips (our libdeflate encoder, libpng's decoder), frame names, and the writer thread's
+// queue and errors.
 #include "render/png_writer.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <utility>
 
 namespace swarm3d::render {
 namespace {
@@ -36,6 +39,29 @@ TEST(PngWriterTest, RoundTripIsExact) {
   EXPECT_EQ(back.width, 37);
   EXPECT_EQ(back.height, 23);
   EXPECT_EQ(back.rgb, image.rgb);
+}
+
+TEST(PngWriterTest, EveryFilterAndLevelDecodesExactlyThroughLibpng) {
+  // our libdeflate encoder against libpng's decoder, odd sizes included (a 1-pixel-wide image
+  // has no left neighbour for the sub filter)
+  const auto dir = TempDir("filters");
+  for (const auto [w, h] : {std::pair{37, 23}, std::pair{1, 5}, std::pair{4, 1}}) {
+    const Image image = Pattern(w, h, 11);
+    for (int filter : {PngOptions::kNone, PngOptions::kSub, PngOptions::kUp}) {
+      for (int level : {1, 6, 12}) {
+        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " filter " +
+                     std::to_string(filter) + " level " + std::to_string(level));
+        const auto path = (dir / "f.png").string();
+        WritePng(path, image, {level, filter});
+        const Image back = ReadPng(path);
+        EXPECT_EQ(back.width, w);
+        EXPECT_EQ(back.height, h);
+        EXPECT_EQ(back.rgb, image.rgb);
+      }
+    }
+  }
+  // and the bytes are the same each time (frames must repeat byte for byte)
+  EXPECT_EQ(EncodePng(Pattern(64, 32, 3)), EncodePng(Pattern(64, 32, 3)));
 }
 
 TEST(PngWriterTest, FrameNamesAreSixDigitsFromOne) {

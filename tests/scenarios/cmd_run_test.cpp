@@ -224,7 +224,7 @@ TEST_F(CmdRunTest, BatchFolderHoldsExactlyOneBatch) {
 TEST_F(CmdRunTest, InterruptedAndKilledRunsLeaveOneWholeRun) {
   // four vehicles out of range of each other never meet: the run goes on until stopped
   Write("long.yaml", "name: long\nvehicles: {count: 4}\ncomms: {range: 1}\n"
-                     "stop: {max_rounds: 100000000, max_seconds: 1e7}\n");
+                     "stop: {max_rounds: 100000000, max_seconds: 1e7, no_progress_s: 1e7}\n");
   Write("short.yaml", "name: short\nvehicles: {count: 2}\nstop: {max_rounds: 2}\n");
   std::string err;
   ASSERT_EQ(Swarm3d("run short.yaml --quiet --out o", err), 0) << err;
