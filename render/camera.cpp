@@ -23,8 +23,12 @@ constexpr double kFollowFill = 0.75;
 constexpr double kFollowKeepIn = 0.92;
 constexpr double kFollowMinRadiusM = 6.0;
 constexpr double kFollowWidenAtMost = 1.15;
-// from higher than a region view: a swarm spread flat over a layer still fills the frame's height
+// from higher than a region view, and higher still (up to kFollowTopDeg) the flatter the swarm
+// (its height over its width below kFlatBelow), so a swarm spread over a layer still fills the
+// frame's height
 constexpr double kFollowElevationDeg = 38.0;
+constexpr double kFollowTopDeg = 65.0;
+constexpr double kFlatBelow = 0.9;
 constexpr double kChaseDeg = -125.0;
 // a vehicle's drawn half-length in a follow view, as a share of the framed size (a region view
 // uses 1.8 % of the region's diagonal): a few vehicles, so they are drawn larger
@@ -243,7 +247,7 @@ Camera CameraRig::Follow(const engine::Snapshot& snapshot, const engine::Overlay
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
-  const Vec3 aim_m = 0.5 * (lo + hi);
+  const Vec3 box_mid_m = 0.5 * (lo + hi);
 
   // the lags: each moves its share of the way in the simulated time since the last frame (a
   // snapshot from before the last frame starts the camera afresh)
@@ -254,6 +258,12 @@ Camera CameraRig::Follow(const engine::Snapshot& snapshot, const engine::Overlay
   const double zoom_step = first ? 1.0 : LagStep(dt_s, kZoomLagS);
   const double turn_step = first ? 1.0 : LagStep(dt_s, kTurnLagS);
   if (first) azimuth_deg_ = kAzimuthDeg;
+  const double width_m = std::hypot(hi.x - lo.x, hi.y - lo.y);
+  const double flatness = width_m > 1e-9 ? (hi.z - lo.z) / width_m : 1.0;
+  const double wanted_deg =
+      kFollowElevationDeg +
+      (kFollowTopDeg - kFollowElevationDeg) * std::clamp(1.0 - flatness / kFlatBelow, 0.0, 1.0);
+  elevation_deg_ = first ? wanted_deg : elevation_deg_ + (wanted_deg - elevation_deg_) * zoom_step;
   const double speed_xy = std::hypot(velocity_m_s.x, velocity_m_s.y);
   if (speed_xy > kMovingMS) {
     const double travel_deg = std::atan2(velocity_m_s.y, velocity_m_s.x) / kDegToRad;
@@ -261,6 +271,21 @@ Camera CameraRig::Follow(const engine::Snapshot& snapshot, const engine::Overlay
     const double most_deg = first ? 180.0 : kMaxTurnDegS * dt_s;
     azimuth_deg_ += std::clamp(turn_deg, -most_deg, most_deg);
   }
+  // centred as the view sees the vehicles: the middle of their extent across and up the view
+  // (the box's middle alone can leave them to one side, and then they fill less of the frame)
+  const Vec3 back = ViewDirection(azimuth_deg_, elevation_deg_);
+  const Vec3 right = engine::Normalized(engine::Cross(-back, Vec3{0, 0, 1}));
+  const Vec3 up = engine::Cross(right, -back);
+  double r_lo = 0.0, r_hi = 0.0, u_lo = 0.0, u_hi = 0.0;
+  for (size_t i = 0; i < live; ++i) {
+    const Vec3 d = points[i] - box_mid_m;
+    const double r = engine::Dot(d, right), u = engine::Dot(d, up);
+    r_lo = i == 0 ? r : std::min(r_lo, r);
+    r_hi = i == 0 ? r : std::max(r_hi, r);
+    u_lo = i == 0 ? u : std::min(u_lo, u);
+    u_hi = i == 0 ? u : std::max(u_hi, u);
+  }
+  const Vec3 aim_m = box_mid_m + right * (0.5 * (r_lo + r_hi)) + up * (0.5 * (u_lo + u_hi));
   const Vec3 led_m = first ? aim_m : centre_m_ + velocity_m_s * dt_s;
   centre_m_ = led_m + (aim_m - led_m) * centre_step;
 
@@ -269,21 +294,21 @@ Camera CameraRig::Follow(const engine::Snapshot& snapshot, const engine::Overlay
   // (slots and fictitious targets far ahead of vehicles still turning toward them may widen the
   // view only so far: the vehicles stay the larger part of it)
   const std::span<const Vec3> vehicles(points.data(), live);
-  const double vehicles_m = FitDistance(vehicles, centre_m_, 0.0, azimuth_deg_, kFollowElevationDeg,
+  const double vehicles_m = FitDistance(vehicles, centre_m_, 0.0, azimuth_deg_, elevation_deg_,
                                         aspect, fov_y_deg, kFollowFill);
-  const double all_m = FitDistance(points, centre_m_, 0.0, azimuth_deg_, kFollowElevationDeg,
-                                   aspect, fov_y_deg, kFollowFill);
+  const double all_m = FitDistance(points, centre_m_, 0.0, azimuth_deg_, elevation_deg_, aspect,
+                                   fov_y_deg, kFollowFill);
   const double wanted_m = std::max(floor_m, std::min(all_m, kFollowWidenAtMost * vehicles_m));
   distance_m_ = first ? wanted_m : distance_m_ + (wanted_m - distance_m_) * zoom_step;
   // only the vehicles must stay in the frame: slots swing about while the consensus settles
   distance_m_ =
-      std::max(distance_m_, FitDistance(vehicles, centre_m_, 0.0, azimuth_deg_, kFollowElevationDeg,
+      std::max(distance_m_, FitDistance(vehicles, centre_m_, 0.0, azimuth_deg_, elevation_deg_,
                                         aspect, fov_y_deg, kFollowKeepIn));
   started_ = true;
   time_s_ = snapshot.time_s;
   // markers scale with the framed size at this zoom, so they grow and shrink smoothly too
   const double framed_m = 2.0 * distance_m_ * std::tan(0.5 * fov_y_deg * kDegToRad) * kFollowFill;
-  Camera camera = LookFrom(centre_m_, distance_m_, azimuth_deg_, kFollowElevationDeg);
+  Camera camera = LookFrom(centre_m_, distance_m_, azimuth_deg_, elevation_deg_);
   camera.marker_m = kFollowMarkerShare * framed_m;
   return camera;
 }

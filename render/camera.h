@@ -55,7 +55,9 @@ void FitClipPlanes(Camera& camera, const engine::Box& region, std::span<const Ve
 /// The follow camera frames the live vehicles so that they fill about 75 % of the frame (never
 /// beyond 92 %, never a view narrower than 12 m), widened for the overlay's slots, fictitious
 /// targets and goals up to 1.15× (so these may lie beyond the frame while the vehicles turn
-/// toward them); it looks from behind and to the side of the swarm's direction of travel, and its
+/// toward them); it looks from behind and to the side of the swarm's direction of travel, from
+/// 38° up, or up to 65° for a swarm spread flat (so it still fills the frame's height), aimed at
+/// the middle of the vehicles' extent across and up the view, and its
 /// centre, zoom and heading move smoothly between frames (first-order lags over simulated time,
 /// the centre led by the swarm's mean velocity). Deterministic: the same snapshots give the same
 /// cameras.
@@ -74,6 +76,7 @@ class CameraRig {
   Vec3 centre_m_;
   double distance_m_ = 0.0;
   double azimuth_deg_ = 0.0;
+  double elevation_deg_ = 0.0;
 };
 
 /// The camera of a single frame: the first camera of a fresh CameraRig.

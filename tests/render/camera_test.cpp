@@ -101,6 +101,7 @@ TEST(CameraTest, FollowLooksAlongTheTravelAndMovesSmoothly) {
   spec.camera = RenderSpec::Camera::kFollow;
   CameraRig rig(spec);
   Camera previous;
+  Vec3 previous_offset;
   for (int frame = 0; frame < 60; ++frame) {
     snapshot.time_s = 0.5 * frame;
     const Vec3 centre{0, -200 + 8.0 * snapshot.time_s, 0};
@@ -124,8 +125,12 @@ TEST(CameraTest, FollowLooksAlongTheTravelAndMovesSmoothly) {
     EXPECT_GT(lo_y, 0.0);
     EXPECT_LT(hi_y, spec.height);
     EXPECT_GT((hi_y - lo_y) / spec.height, 1.0 / 3.0);
-    // the centre is led by the velocity: it never lags far behind a steady swarm
-    EXPECT_LT(engine::Distance(camera.target_m, centre + Vec3{10, 8.65, 8.15}), 1.0);
+    // the camera looks into the swarm, and is led by its velocity: once the heading has
+    // settled its aim keeps a fixed place in a steady swarm (no lag that grows)
+    const Vec3 offset = camera.target_m - centre;
+    EXPECT_LT(engine::Norm(offset - Vec3{10, 8.65, 8.15}), 12.0);
+    if (frame > 30) EXPECT_LT(engine::Distance(offset, previous_offset), 0.2);
+    previous_offset = offset;
     if (frame > 0) {
       EXPECT_LT(engine::Distance(camera.eye_m, previous.eye_m), 0.5 * 8.0 + 15.0);
     }

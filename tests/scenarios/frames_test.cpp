@@ -1,6 +1,6 @@
 // The frames of real runs, seen through the camera the recorder uses: the follow camera keeps
-// every formation scenario's vehicles large (the tetrahedron at least a third of the frame's
-// height) and inside every frame and moves smoothly, and a formation scenario's default camera
+// every formation scenario's vehicles large (at least a third of the frame's height) and inside
+// every frame and moves smoothly, and a formation scenario's default camera
 // is the follow camera. Frames repeat byte for byte for a scenario and seed.
 #include <gtest/gtest.h>
 
@@ -79,15 +79,10 @@ TEST_P(FollowFramesTest, KeepsTheFormingSwarmLargeAndInsideEveryFrame) {
     previous = camera;
     ++frames;
   } while (!run.Tick());
-  // the tetrahedron spans at least a third of the height in every frame; a swarm that is briefly
-  // flat across the view (six vehicles abreast while they turn into line) may span a quarter
+  // every formation spans at least a third of the height in every frame
   EXPECT_GT(frames, 20);
-  if (std::string(GetParam()) == "formation_tetrahedron_4") {
-    EXPECT_EQ(small_frames, 0);
-  } else {
-    EXPECT_LE(small_frames, frames / 10);
-  }
-  EXPECT_GE(min_height_share, 0.25);
+  EXPECT_EQ(small_frames, 0);
+  EXPECT_GE(min_height_share, 1.0 / 3.0);
   RecordProperty("min_height_share", std::to_string(min_height_share));
 }
 
