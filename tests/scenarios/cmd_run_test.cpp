@@ -26,15 +26,13 @@ using test_support::ReadAll;
 /// A fresh working folder per test, removed at the end.
 class CmdRunTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = test_support::FreshTestDir("swarm3d_cmd_run_");
-  }
+  void SetUp() override { dir_ = test_support::FreshTestDir("swarm3d_cmd_run_"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   /// Runs the swarm3d binary in dir_ with args; returns its exit status, stderr in err.
   int Swarm3d(const std::string& args, std::string& err) {
-    const std::string command = "cd '" + dir_.string() + "' && '" SWARM3D_BINARY "' " + args +
-                                " >stdout.txt 2>stderr.txt";
+    const std::string command =
+        "cd '" + dir_.string() + "' && '" SWARM3D_BINARY "' " + args + " >stdout.txt 2>stderr.txt";
     const int status = std::system(command.c_str());
     err = ReadAll(dir_ / "stderr.txt");
     fs::remove(dir_ / "stdout.txt");
@@ -94,10 +92,26 @@ TEST_F(CmdRunTest, ContactSheetFlagWritesFramesPngAndImpliesFrames) {
   EXPECT_FALSE(fs::exists(dir_ / "run/frames.png"));
 }
 
+TEST_F(CmdRunTest, VideoFlagEncodesRunMp4WithTheRealFfmpeg) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg";
+  Write("meet.yaml",
+        "name: meet\nvehicles: {count: 4}\nregion: {size: [40, 40, 40]}\n"
+        "render: {size: [160, 96]}\nstop: {max_rounds: 20}\n");
+  std::string err;
+  ASSERT_EQ(Swarm3d("run meet.yaml --quiet --video --out run", err), 0) << err;
+  ASSERT_TRUE(fs::exists(dir_ / "run/run.mp4")) << err;
+  // an MP4 starts with its ftyp box
+  const std::string mp4 = ReadAll(dir_ / "run/run.mp4");
+  ASSERT_GT(mp4.size(), 100u);
+  EXPECT_EQ(mp4.substr(4, 4), "ftyp");
+}
+
 TEST_F(CmdRunTest, ReproduceWritesItsFolderAsAUnit) {
   const std::string scenarios = std::string(std::getenv("SWARM3D_SOURCE_DIR")) + "/scenarios";
-  const std::string command = "reproduce --trials 1 --only formation --jobs 2 --quiet --out rep "
-                              "--scenarios '" + scenarios + "'";
+  const std::string command =
+      "reproduce --trials 1 --only formation --jobs 2 --quiet --out rep "
+      "--scenarios '" +
+      scenarios + "'";
   std::string err;
   ASSERT_EQ(Swarm3d(command, err), 0) << err;
   EXPECT_TRUE(fs::exists(dir_ / "rep/REPORT.md"));
@@ -152,8 +166,8 @@ TEST_F(CmdRunTest, InProcessRunWritesMetricsAndSummary) {
   ASSERT_NE(root, nullptr);
   const std::string file = std::string(root) + "/scenarios/rendezvous.yaml";
   const std::string out = (dir_ / "run").string();
-  std::vector<std::string> args = {file, "--out", out, "--quiet", "--seed", "3",
-                                   "--set", "stop.max_rounds=5"};
+  std::vector<std::string> args = {file,     "--out", out,     "--quiet",
+                                   "--seed", "3",     "--set", "stop.max_rounds=5"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   ASSERT_EQ(CmdRun(static_cast<int>(argv.size()), argv.data()), 0);
@@ -210,7 +224,7 @@ TEST_F(CmdRunTest, BatchFolderHoldsExactlyOneBatch) {
   ASSERT_EQ(Swarm3d("batch ok.yaml --trials 3 --quiet --out b", err), 0) << err;
   const std::string csv = ReadAll(dir_ / "b" / "trials.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header + 3 trials
-  EXPECT_EQ(Entries(), 2);  // ok.yaml and b
+  EXPECT_EQ(Entries(), 2);                                        // ok.yaml and b
   fs::create_directories(dir_ / "mine");
   Write("mine/notes.txt", "keep me\n");
   EXPECT_EQ(Swarm3d("batch ok.yaml --trials 1 --quiet --out mine", err), 1);
@@ -223,14 +237,16 @@ TEST_F(CmdRunTest, BatchFolderHoldsExactlyOneBatch) {
 // run removes the staging folder the killed one left.
 TEST_F(CmdRunTest, InterruptedAndKilledRunsLeaveOneWholeRun) {
   // four vehicles out of range of each other never meet: the run goes on until stopped
-  Write("long.yaml", "name: long\nvehicles: {count: 4}\ncomms: {range: 1}\n"
-                     "stop: {max_rounds: 100000000, max_seconds: 1e7, no_progress_s: 1e7}\n");
+  Write("long.yaml",
+        "name: long\nvehicles: {count: 4}\ncomms: {range: 1}\n"
+        "stop: {max_rounds: 100000000, max_seconds: 1e7, no_progress_s: 1e7}\n");
   Write("short.yaml", "name: short\nvehicles: {count: 2}\nstop: {max_rounds: 2}\n");
   std::string err;
   ASSERT_EQ(Swarm3d("run short.yaml --quiet --out o", err), 0) << err;
   std::string before = ReadAll(dir_ / "o" / "summary.json");
   for (const int signal : {SIGTERM, SIGKILL}) {
-    const std::string command = "cd '" + dir_.string() + "' && exec '" SWARM3D_BINARY
+    const std::string command = "cd '" + dir_.string() +
+                                "' && exec '" SWARM3D_BINARY
                                 "' run long.yaml --quiet --out o >/dev/null 2>&1";
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
