@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "controllers/coverage.h"
 #include "controllers/lattice.h"
 #include "scenarios/batch.h"
 #include "scenarios/cli.h"
@@ -174,10 +175,18 @@ std::vector<Experiment> Experiments() {
     x.seconds_key = "seconds_to_full";
     x.extra_key = "occupancy";
     x.extra_header = "final occupancy";
-    x.rows = {{"truncated octahedron", "coverage_truncated_octahedron.yaml", {}, 17, "", kNaN, ""},
-              {"cube", "coverage_cube.yaml", {}, 28, "", kNaN, ""},
-              {"hexagonal prism", "coverage_hexagonal_prism.yaml", {}, 23, "", kNaN, ""},
-              {"rhombic dodecahedron", "coverage_rhombic_dodecahedron.yaml", {}, 22, "", kNaN, ""}};
+    // the thesis's steps, as the coverage plots mark them
+    const auto steps = [](controllers::GridKind grid) {
+      return static_cast<double>(controllers::ThesisCoverageSteps(grid));
+    };
+    using controllers::GridKind;
+    x.rows = {{"truncated octahedron", "coverage_truncated_octahedron.yaml", {},
+               steps(GridKind::kTruncatedOctahedron), "", kNaN, ""},
+              {"cube", "coverage_cube.yaml", {}, steps(GridKind::kCube), "", kNaN, ""},
+              {"hexagonal prism", "coverage_hexagonal_prism.yaml", {},
+               steps(GridKind::kHexagonalPrism), "", kNaN, ""},
+              {"rhombic dodecahedron", "coverage_rhombic_dodecahedron.yaml", {},
+               steps(GridKind::kRhombicDodecahedron), "", kNaN, ""}};
     x.remark = [](const std::vector<RowResult>& rows) { return RatioRemark(rows) + RankingRemark(rows); };
     e.push_back(x);
   }
