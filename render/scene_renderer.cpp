@@ -74,23 +74,33 @@ void FloatAttrib(const GlApi& gl, unsigned index, int size, int stride_floats, i
 
 }  // namespace
 
-Rgb StyleColour(engine::OverlayPoint::Style style) {
-  switch (style) {
-    case engine::OverlayPoint::Style::kVacant:
-      return palette::kVacant;
-    case engine::OverlayPoint::Style::kOccupied:
-      return palette::kOccupied;
-    case engine::OverlayPoint::Style::kSlot:
-      return palette::kSlot;
-    case engine::OverlayPoint::Style::kGoal:
-      return palette::kGoal;
-    case engine::OverlayPoint::Style::kFictitious:
-      return palette::kFictitious;
-    case engine::OverlayPoint::Style::kVisited:
-      return palette::kOccupied;
-  }
-  return palette::kVacant;
+namespace {
+
+// How each overlay style looks and what the legend calls it unless the algorithm says, in Style
+// order (the one place a style's look is written down)
+struct MarkLook {
+  Rgb colour;
+  const char* generic_label;
+  double radius_share;  // of the vehicle marker's size
+  float alpha;
+  bool ring;  // a ring round a vehicle on it, else a dot
+};
+constexpr MarkLook kMarkLooks[engine::OverlayPoint::kStyleCount] = {
+    {palette::kVacant, "vertex vacant", 0.30, 1.0f, false},
+    {palette::kOccupied, "vertex occupied", 0.70, 0.95f, true},
+    {palette::kSlot, "formation slot", 0.80, 0.95f, true},
+    {palette::kGoal, "goal", 0.25, 1.0f, false},
+    {palette::kFictitious, "fictitious target", 0.22, 1.0f, false},
+    {palette::kOccupied, "vertex visited", 0.30, 1.0f, false},
+};
+
+const MarkLook& LookOf(engine::OverlayPoint::Style style) {
+  return kMarkLooks[static_cast<size_t>(style)];
 }
+
+}  // namespace
+
+Rgb StyleColour(engine::OverlayPoint::Style style) { return LookOf(style).colour; }
 
 struct SceneRenderer::Programs {
   unsigned lines = 0;
@@ -152,16 +162,12 @@ std::vector<LegendEntry> Legend(const engine::Snapshot& snapshot, const engine::
   if (found) legend.push_back({palette::kTargetFound, "target found"});
   if (spec.show_grid) {
     // in Style order, each named by the algorithm when it says what the style means
-    static constexpr const char* kGeneric[engine::OverlayPoint::kStyleCount] = {
-        "vertex vacant", "vertex occupied",   "formation slot",
-        "goal",          "fictitious target", "vertex visited"};
     std::array<bool, engine::OverlayPoint::kStyleCount> drawn{};
     for (const auto& p : overlay.points) drawn[static_cast<size_t>(p.style)] = true;
     for (size_t k = 0; k < drawn.size(); ++k) {
       if (!drawn[k]) continue;
       const std::string& label = overlay.labels[k];
-      legend.push_back({StyleColour(static_cast<engine::OverlayPoint::Style>(k)),
-                        label.empty() ? kGeneric[k] : label});
+      legend.push_back({kMarkLooks[k].colour, label.empty() ? kMarkLooks[k].generic_label : label});
     }
   }
   return legend;
@@ -321,27 +327,9 @@ void SceneRenderer::DrawMarks(const engine::Overlay& overlay, double marker_m) {
   dots.clear();
   rings.clear();
   for (const auto& p : overlay.points) {
-    const Rgb colour = StyleColour(p.style);
-    switch (p.style) {
-      case engine::OverlayPoint::Style::kVacant:
-        AddSphere(dots, p.position_m, 0.3 * marker_m, colour, 1.0f);
-        break;
-      case engine::OverlayPoint::Style::kOccupied:
-        AddSphere(rings, p.position_m, 0.7 * marker_m, colour, 0.95f);
-        break;
-      case engine::OverlayPoint::Style::kSlot:
-        AddSphere(rings, p.position_m, 0.8 * marker_m, colour, 0.95f);
-        break;
-      case engine::OverlayPoint::Style::kGoal:
-        AddSphere(dots, p.position_m, 0.25 * marker_m, colour, 1.0f);
-        break;
-      case engine::OverlayPoint::Style::kFictitious:
-        AddSphere(dots, p.position_m, 0.22 * marker_m, colour, 1.0f);
-        break;
-      case engine::OverlayPoint::Style::kVisited:
-        AddSphere(dots, p.position_m, 0.3 * marker_m, colour, 1.0f);
-        break;
-    }
+    const MarkLook& look = LookOf(p.style);
+    AddSphere(look.ring ? rings : dots, p.position_m, look.radius_share * marker_m, look.colour,
+              look.alpha);
   }
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Enable(GL_BLEND);
