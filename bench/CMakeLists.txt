@@ -1,8 +1,10 @@
 # Benchmarks (Google Benchmark or bench binaries that print a table); never run by ctest.
 
-# bench_engine: bare Bullet vs a full World::Tick, and the comm graph vs the naive O(N²) search
+# bench_engine: stock and tuned Bullet vs a full World::Tick on 1 and 2 threads, memory, and a
+# 10 000-vehicle rendezvous
 add_executable(bench_engine bench_engine.cpp)
-target_link_libraries(bench_engine PRIVATE swarm3d::engine swarm3d::bullet swarm3d_options)
+target_link_libraries(bench_engine PRIVATE swarm3d::scenarios swarm3d::engine swarm3d::bullet
+  swarm3d_options)
 
 # bench_render: ms per 1280x720 frame (draw, text overlay, PNG encoding apart) for 100..10 000 vehicles
 if(SWARM3D_BUILD_RENDER)

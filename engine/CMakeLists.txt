@@ -3,9 +3,10 @@ add_library(swarm3d_core INTERFACE)
 target_link_libraries(swarm3d_core INTERFACE swarm3d_options)
 add_library(swarm3d::core ALIAS swarm3d_core)
 
-# swarm3d_engine: the World on Bullet. Only world.cpp and vehicle.cpp include Bullet.
+# swarm3d_engine: the World on Bullet. Only physics, world.cpp and vehicle.cpp include Bullet.
 add_library(swarm3d_engine STATIC
   comm_graph.cpp
+  physics.cpp
   proximity_sensor.cpp
   region.cpp
   targets.cpp

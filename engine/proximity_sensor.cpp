@@ -15,46 +15,73 @@ ProximitySensor::ProximitySensor(const Box& region, double range_m, double noise
       noise_rng_(seed, trial, StreamKind::kProximity, 0) {}
 
 void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec3> velocities,
-                            std::span<const uint8_t> sensing, double radius_m) {
+                            std::span<const uint8_t> sensing, double radius_m, WorkerPool& pool) {
   const auto n = static_cast<uint32_t>(positions.size());
   pairs_.Update(positions, {}, range_m_, skin_m_);
-  vehicles_.clear();
-  walls_.clear();
-  vehicle_offsets_.assign(n + 1, 0);
-  wall_offsets_.assign(n + 1, 0);
-  const bool noisy = noise_m_ > 0.0;
-  auto noise = [&] {
-    return Vec3{noise_rng_.Normal(0.0, noise_m_), noise_rng_.Normal(0.0, noise_m_),
-                noise_rng_.Normal(0.0, noise_m_)};
+  auto senses = [&](size_t i) { return sensing.empty() || sensing[i] != 0; };
+  // the walls: distance from the centre to each face (−x, +x, −y, +y, −z, +z)
+  auto faces = [&](const Vec3& p, double(&d)[6]) {
+    d[0] = p.x - region_.min.x, d[1] = region_.max.x - p.x, d[2] = p.y - region_.min.y;
+    d[3] = region_.max.y - p.y, d[4] = p.z - region_.min.z, d[5] = region_.max.z - p.z;
   };
+
+  // how many sightings each vehicle gets, then where they go (CSR)
+  vehicle_offsets_.resize(n + 1);
+  wall_offsets_.resize(n + 1);
+  pool.For(n, [&](size_t i) {
+    uint32_t walls = 0;
+    if (senses(i)) {
+      double d[6];
+      faces(positions[i], d);
+      for (double f : d) walls += f <= range_m_ ? 1 : 0;
+    }
+    vehicle_offsets_[i + 1] =
+        senses(i) ? static_cast<uint32_t>(pairs_.Neighbours(static_cast<uint32_t>(i)).size()) : 0;
+    wall_offsets_[i + 1] = walls;
+  });
+  vehicle_offsets_[0] = wall_offsets_[0] = 0;
   for (uint32_t i = 0; i < n; ++i) {
-    vehicle_offsets_[i] = static_cast<uint32_t>(vehicles_.size());
-    wall_offsets_[i] = static_cast<uint32_t>(walls_.size());
-    if (!sensing.empty() && !sensing[i]) continue;
+    vehicle_offsets_[i + 1] += vehicle_offsets_[i];
+    wall_offsets_[i + 1] += wall_offsets_[i];
+  }
+  vehicles_.resize(vehicle_offsets_[n]);
+  walls_.resize(wall_offsets_[n]);
+
+  // each vehicle fills its own slots: the others in id order, then the walls in face order,
+  // normal into the region; with noise, in id order on one thread (one seeded stream)
+  const bool noisy = noise_m_ > 0.0;
+  auto fill = [&](size_t i) {
+    if (!senses(i)) return;
+    auto noise = [&] {
+      return Vec3{noise_rng_.Normal(0.0, noise_m_), noise_rng_.Normal(0.0, noise_m_),
+                  noise_rng_.Normal(0.0, noise_m_)};
+    };
     const Vec3 p = positions[i];
-    // the other vehicles, in id order
-    for (uint32_t j : pairs_.Neighbours(i)) {
+    ProximitySighting* out = vehicles_.data() + vehicle_offsets_[i];
+    for (uint32_t j : pairs_.Neighbours(static_cast<uint32_t>(i))) {
       ProximitySighting s{positions[j] - p, velocities[j] - velocities[i], radius_m};
       if (noisy) {
         s.relative_position_m += noise();
         s.relative_velocity_m_s += noise();
       }
-      vehicles_.push_back(s);
+      *out++ = s;
     }
-    // the walls: distance from the centre to each face, normal into the region
-    const double faces[6] = {p.x - region_.min.x, region_.max.x - p.x, p.y - region_.min.y,
-                             region_.max.y - p.y, p.z - region_.min.z, region_.max.z - p.z};
+    double d[6];
+    faces(p, d);
+    WallSighting* wall = walls_.data() + wall_offsets_[i];
     for (int f = 0; f < 6; ++f) {
-      if (faces[f] > range_m_) continue;
+      if (d[f] > range_m_) continue;
       Vec3 normal;
       const double sign = f % 2 == 0 ? 1.0 : -1.0;
       (f / 2 == 0 ? normal.x : (f / 2 == 1 ? normal.y : normal.z)) = sign;
-      const double d = noisy ? faces[f] + noise_rng_.Normal(0.0, noise_m_) : faces[f];
-      walls_.push_back({normal, d});
+      *wall++ = {normal, noisy ? d[f] + noise_rng_.Normal(0.0, noise_m_) : d[f]};
     }
+  };
+  if (noisy) {
+    for (uint32_t i = 0; i < n; ++i) fill(i);
+  } else {
+    pool.For(n, fill);
   }
-  vehicle_offsets_[n] = static_cast<uint32_t>(vehicles_.size());
-  wall_offsets_[n] = static_cast<uint32_t>(walls_.size());
 }
 
 double ProximitySensor::SmallestGap(std::span<const Vec3> positions, double radius_m) const {

@@ -12,6 +12,7 @@
 #include "engine/proximity.h"
 #include "engine/rng.h"
 #include "engine/types.h"
+#include "engine/worker_pool.h"
 
 namespace swarm3d::engine {
 
@@ -23,9 +24,10 @@ class ProximitySensor {
                   uint64_t trial);
 
   /// Senses for every vehicle i with sensing[i] != 0 (others get nothing): every vehicle j ≠ i
-  /// within range (in id order) and every wall within range (−x, +x, −y, +y, −z, +z).
+  /// within range (in id order) and every wall within range (−x, +x, −y, +y, −z, +z), on the
+  /// pool's threads (the same sightings for any count).
   void Sense(std::span<const Vec3> positions, std::span<const Vec3> velocities,
-             std::span<const uint8_t> sensing, double radius_m);
+             std::span<const uint8_t> sensing, double radius_m, WorkerPool& pool);
 
   std::span<const ProximitySighting> Vehicles(uint32_t i) const {
     return {vehicles_.data() + vehicle_offsets_[i], vehicles_.data() + vehicle_offsets_[i + 1]};

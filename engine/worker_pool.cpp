@@ -20,14 +20,14 @@ struct WorkerPool::Shared {
   std::atomic<unsigned> pending{0};
   bool stop = false;
   size_t n = 0;
-  const std::function<void(size_t)>* body = nullptr;
+  const std::function<void(unsigned, size_t, size_t)>* body = nullptr;
   std::vector<std::exception_ptr> errors;  ///< per chunk
   std::vector<std::thread> workers;
 
   void RunChunk(unsigned chunk, unsigned chunks) {
     const size_t begin = n * chunk / chunks, end = n * (chunk + 1) / chunks;
     try {
-      for (size_t i = begin; i < end; ++i) (*body)(i);
+      (*body)(chunk, begin, end);
     } catch (...) {
       errors[chunk] = std::current_exception();
     }
@@ -74,9 +74,19 @@ WorkerPool::~WorkerPool() {
 }
 
 void WorkerPool::For(size_t n, const std::function<void(size_t)>& body, size_t min_parallel) {
+  ForRanges(
+      n,
+      [&body](unsigned, size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) body(i);
+      },
+      min_parallel);
+}
+
+unsigned WorkerPool::ForRanges(size_t n, const std::function<void(unsigned, size_t, size_t)>& body,
+                               size_t min_parallel) {
   if (!shared_ || n < min_parallel) {
-    for (size_t i = 0; i < n; ++i) body(i);
-    return;
+    body(0, 0, n);
+    return 1;
   }
   Shared& s = *shared_;
   {
@@ -93,6 +103,7 @@ void WorkerPool::For(size_t n, const std::function<void(size_t)>& body, size_t m
   for (const auto& e : s.errors) {
     if (e) std::rethrow_exception(e);
   }
+  return threads_;
 }
 
 }  // namespace swarm3d::engine

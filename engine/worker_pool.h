@@ -26,6 +26,14 @@ class WorkerPool {
   /// calling thread. If bodies throw, rethrows the exception of the lowest chunk that threw.
   void For(size_t n, const std::function<void(size_t)>& body, size_t min_parallel = 32);
 
+  /// Splits [0, n) into contiguous ranges in index order, one per thread (a single range, chunk
+  /// 0, for loops shorter than min_parallel), and calls body(chunk, begin, end) for each in
+  /// parallel; chunk < threads(). What a stage uses that appends to per-chunk buffers and joins
+  /// them in chunk order, so the result is the one-thread result for any thread count.
+  /// Returns the number of ranges (chunks 0 … that − 1).
+  unsigned ForRanges(size_t n, const std::function<void(unsigned, size_t, size_t)>& body,
+                     size_t min_parallel = 32);
+
  private:
   struct Shared;
   unsigned threads_;

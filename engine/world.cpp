@@ -13,6 +13,7 @@
 
 #include "engine/clock.h"
 #include "engine/comm_graph.h"
+#include "engine/physics.h"
 #include "engine/proximity_sensor.h"
 #include "engine/region.h"
 #include "engine/rng.h"
@@ -46,12 +47,14 @@ void Validate(const WorldConfig& c) {
   if (!(c.comms.range_m > 0.0)) fail("comms.range_m must be > 0");
   if (!(c.comms.loss >= 0.0 && c.comms.loss <= 1.0)) fail("comms.loss must be in [0, 1]");
   if (!(c.sensing.range_m >= 0.0)) fail("sensing.range_m must be >= 0");
-  if (!(c.profile.radius_m > 0.0 && c.profile.mass_kg > 0.0)) fail("profile radius and mass must be > 0");
+  if (!(c.profile.radius_m > 0.0 && c.profile.mass_kg > 0.0))
+    fail("profile radius and mass must be > 0");
   if (!(c.profile.v_min_m_s >= 0.0 && c.profile.v_min_m_s <= c.profile.v_max_m_s)) {
     fail("profile needs 0 <= v_min <= v_max");
   }
   for (const FailureAt& f : c.comms.failures.at) {
-    if (f.id.value >= c.vehicle_count) fail("failure of unknown vehicle " + std::to_string(f.id.value));
+    if (f.id.value >= c.vehicle_count)
+      fail("failure of unknown vehicle " + std::to_string(f.id.value));
   }
 }
 }  // namespace
@@ -81,17 +84,15 @@ struct World::Impl {
   Clock clock;
   Region region;
 
-  // bullet: configuration, dispatcher, broadphase, solver, world, shared shapes, walls
-  btDefaultCollisionConfiguration collision_config;
-  btCollisionDispatcher dispatcher{&collision_config};
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &collision_config};
+  // bullet: shared shapes, walls, the vehicles, and the world they are in (engine/physics.h),
+  // which goes first, while its bodies still exist
   btSphereShape sphere;
   std::vector<std::unique_ptr<btBoxShape>> wall_shapes;
   std::vector<std::unique_ptr<btRigidBody>> wall_bodies;
-
   std::vector<Vehicle> vehicles;
+  Physics physics{true};
+  btDiscreteDynamicsWorld& dynamics = physics.world();
+
   Targets targets;
   Snapshot snapshot;  // holds the authoritative VehicleState of every vehicle
   uint32_t live = 0;
@@ -120,12 +121,15 @@ struct World::Impl {
   std::array<std::vector<double>, 3> target_axes;  // target_positions per axis, for the direct scan
   std::vector<TargetSighting> sightings;
   std::vector<uint32_t> sighting_offsets;
+  std::vector<std::vector<TargetSighting>> chunk_sightings;  // per worker chunk, joined after
+  std::vector<uint32_t> chunk_first;                         // first vehicle of each chunk
 
   // proximity: every vehicle's sightings of the others and the walls, and their velocities
   ProximitySensor proximity;
   std::vector<Vec3> velocities;
   // wall contacts: the faces each vehicle touches (bit f for face f), for contact onsets
   std::vector<uint8_t> wall_touch;
+  std::vector<uint64_t> wall_onsets;  // per worker chunk, summed after
 
   // contacts: candidate pairs within r_i + r_j + slop, and the pairs in contact (i < j, sorted)
   double contact_slop_m = 0.0;
@@ -157,8 +161,6 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned
                 config.trial),
       failures_rng(config.seed, config.trial, StreamKind::kFailures, 0),
       workers(threads) {
-  dynamics.setGravity(btVector3(0, 0, 0));
-
   // six static box walls just outside the region
   for (const WallBox& w : region.walls()) {
     wall_shapes.push_back(std::make_unique<btBoxShape>(ToBt(w.half_extents_m)));
@@ -177,19 +179,23 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned
   vehicles.reserve(n);
   positions.reserve(n);
   snapshot.vehicles.resize(n);
-  for (uint32_t i = 0; i < n; ++i) {
+  // every body first, then into the world: Bullet's passes walk the bodies in id order, and
+  // bodies allocated back to back (not between the world's own allocations) are read in sequence
+  for (uint32_t i = 0; i < n; ++i)
     vehicles.emplace_back(config.profile, &sphere, poses[i], config.dt_s);
-    dynamics.addRigidBody(vehicles.back().body(), kVehicleGroup, vehicle_mask);
+  for (uint32_t i = 0; i < n; ++i) {
+    dynamics.addRigidBody(vehicles[i].body(), kVehicleGroup, vehicle_mask);
     VehicleState& s = snapshot.vehicles[i];
     s.id = VehicleId{i};
     s.pose = poses[i];
-    s.pose.position_m = vehicles.back().BodyPosition();
+    s.pose.position_m = vehicles[i].BodyPosition();
     s.speed_m_s = 0.0;
     positions.push_back(s.pose.position_m);
   }
   live = n;
   comm_skin_m = std::max(0.1 * config.comms.range_m, 4.0 * config.profile.v_max_m_s * config.dt_s);
-  contact_slop_m = std::max(0.2 * config.profile.radius_m, 2.0 * config.profile.v_max_m_s * config.dt_s);
+  contact_slop_m =
+      std::max(0.2 * config.profile.radius_m, 2.0 * config.profile.v_max_m_s * config.dt_s);
 
   velocities.assign(n, Vec3{});
   wall_touch.assign(n, 0);
@@ -201,6 +207,9 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned
   observations.resize(n);
   inbox_offsets.assign(n + 1, 0);
   sighting_offsets.assign(n + 1, 0);
+  chunk_sightings.resize(workers.threads());
+  chunk_first.assign(workers.threads(), 0);
+  wall_onsets.assign(workers.threads(), 0);
 
   // failures at given times, as the first tick starting at or after the time
   fail_tick.assign(n, kNever);
@@ -218,11 +227,9 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned
   snapshot.targets.assign(targets.states().begin(), targets.states().end());
 }
 
-World::Impl::~Impl() {
-  // bodies leave the Bullet world before they are destroyed
-  for (Vehicle& v : vehicles) dynamics.removeRigidBody(v.body());
-  for (auto& w : wall_bodies) dynamics.removeRigidBody(w.get());
-}
+// the Bullet world goes before its bodies (declared after them), all at once: removing 100 000
+// bodies one by one is O(N²) in Bullet
+World::Impl::~Impl() = default;
 
 void World::Impl::Fail(uint32_t i) {
   alive[i] = 0;
@@ -252,7 +259,7 @@ void World::Impl::ApplyFailures() {
 
 void World::Impl::Sense() {
   const bool round_start = clock.round_start();
-  for (uint32_t i = 0; i < observations.size(); ++i) {
+  workers.For(observations.size(), [&](size_t i) {
     Observation& o = observations[i];
     o.time_s = clock.time_s();
     o.tick = clock.tick();
@@ -260,16 +267,17 @@ void World::Impl::Sense() {
     o.round_start = round_start;
     o.self = snapshot.vehicles[i];
     o.inbox = {};
-    o.sightings = {sightings.data() + sighting_offsets[i], sightings.data() + sighting_offsets[i + 1]};
-  }
+    o.sightings = {sightings.data() + sighting_offsets[i],
+                   sightings.data() + sighting_offsets[i + 1]};
+  });
 }
 
 void World::Impl::SenseProximity() {
-  proximity.Sense(positions, velocities, alive, config.profile.radius_m);
-  for (uint32_t i = 0; i < observations.size(); ++i) {
-    observations[i].proximity = proximity.Vehicles(i);
-    observations[i].walls = proximity.Walls(i);
-  }
+  proximity.Sense(positions, velocities, alive, config.profile.radius_m, workers);
+  workers.For(observations.size(), [&](size_t i) {
+    observations[i].proximity = proximity.Vehicles(static_cast<uint32_t>(i));
+    observations[i].walls = proximity.Walls(static_cast<uint32_t>(i));
+  });
 }
 
 void World::Impl::Communicate() {
@@ -324,28 +332,26 @@ void World::Impl::Decide(std::span<Agent* const> agents) {
 }
 
 void World::Impl::Actuate() {
-  for (uint32_t i = 0; i < vehicles.size(); ++i) {
+  // each vehicle sets only its own body
+  workers.For(vehicles.size(), [&](size_t i) {
     if (alive[i]) {
       vehicles[i].Actuate(commands[i], config.dt_s, snapshot.vehicles[i]);
     } else {
       vehicles[i].Halt();
     }
-  }
+  });
 }
 
-void World::Impl::StepPhysics() {
-  const auto dt = static_cast<btScalar>(config.dt_s);
-  dynamics.stepSimulation(dt, 1, dt);
-}
+void World::Impl::StepPhysics() { physics.Step(config.dt_s); }
 
 void World::Impl::ReadBack() {
   const double inv_dt = 1.0 / config.dt_s;
-  for (uint32_t i = 0; i < vehicles.size(); ++i) {
+  workers.For(vehicles.size(), [&](size_t i) {
     vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
     const Vec3 p = snapshot.vehicles[i].pose.position_m;
     velocities[i] = (p - positions[i]) * inv_dt;
     positions[i] = p;
-  }
+  });
 }
 
 void World::Impl::DetectTargets(double time_s, uint64_t round) {
@@ -367,40 +373,59 @@ void World::Impl::DetectTargets(double time_s, uint64_t round) {
       for (size_t k = 0; k < states.size(); ++k) target_axes[a][k] = target_positions[k][a];
     }
   }
-  std::array<double, kTargetsScannedDirectly> d2{};
 
-  // each sensing vehicle in id order: its sightings sorted by target id; the first to see a
-  // target finds it
+  // each vehicle's sightings sorted by target id, appended to its chunk's buffer (chunks in id
+  // order, so the joined buffer is the one-thread one)
   const bool at_vertices = config.sensing.detect == DetectMode::kAtVertices;
   const double rs2 = rs * rs;
-  for (uint32_t i = 0; i < alive.size(); ++i) {
-    sighting_offsets[i] = static_cast<uint32_t>(sightings.size());
-    if (!alive[i] || (at_vertices && !at_goal[i])) continue;
-    const size_t begin = sightings.size();
-    const Vec3 p = positions[i];
-    if (use_grid) {
-      target_grid.ForEachWithin(p, rs, [&](uint32_t k, double) {
-        if (states[k].active) sightings.push_back({TargetId{k}, target_positions[k]});
-      });
-      std::sort(sightings.begin() + static_cast<std::ptrdiff_t>(begin), sightings.end(),
-                [](const auto& a, const auto& b) { return a.id < b.id; });
-    } else {
-      // all squared distances first (one array per axis, so the loop vectorizes), then the hits
-      const uint32_t count = static_cast<uint32_t>(target_positions.size());
-      const double* tx = target_axes[0].data();
-      const double* ty = target_axes[1].data();
-      const double* tz = target_axes[2].data();
-      for (uint32_t k = 0; k < count; ++k) {
-        const double dx = tx[k] - p.x, dy = ty[k] - p.y, dz = tz[k] - p.z;
-        d2[k] = dx * dx + dy * dy + dz * dz;
-      }
-      for (uint32_t k = 0; k < count; ++k) {
-        if (d2[k] <= rs2 && states[k].active) {
-          sightings.push_back({TargetId{k}, target_positions[k]});
+  const unsigned chunks =
+      workers.ForRanges(alive.size(), [&](unsigned chunk, size_t first, size_t last) {
+        std::vector<TargetSighting>& out = chunk_sightings[chunk];
+        out.clear();
+        chunk_first[chunk] = static_cast<uint32_t>(first);
+        std::array<double, kTargetsScannedDirectly> d2{};
+        for (size_t i = first; i < last; ++i) {
+          sighting_offsets[i] = static_cast<uint32_t>(out.size());  // within the chunk, for now
+          if (!alive[i] || (at_vertices && !at_goal[i])) continue;
+          const size_t begin = out.size();
+          const Vec3 p = positions[i];
+          if (use_grid) {
+            target_grid.ForEachWithin(p, rs, [&](uint32_t k, double) {
+              if (states[k].active) out.push_back({TargetId{k}, target_positions[k]});
+            });
+            std::sort(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end(),
+                      [](const auto& x, const auto& y) { return x.id < y.id; });
+          } else {
+            // all squared distances first (one array per axis, so the loop vectorizes), then the
+            // hits
+            const auto count = static_cast<uint32_t>(target_positions.size());
+            const double* tx = target_axes[0].data();
+            const double* ty = target_axes[1].data();
+            const double* tz = target_axes[2].data();
+            for (uint32_t k = 0; k < count; ++k) {
+              const double dx = tx[k] - p.x, dy = ty[k] - p.y, dz = tz[k] - p.z;
+              d2[k] = dx * dx + dy * dy + dz * dz;
+            }
+            for (uint32_t k = 0; k < count; ++k) {
+              if (d2[k] <= rs2 && states[k].active)
+                out.push_back({TargetId{k}, target_positions[k]});
+            }
+          }
         }
-      }
-    }
-    for (size_t s = begin; s < sightings.size(); ++s) {
+      });
+
+  // join the chunks; then, in vehicle id order, the first to see a target finds it
+  const size_t n = alive.size();
+  for (unsigned c = 0; c < chunks; ++c) {
+    const size_t first = chunk_first[c];
+    const size_t last = c + 1 < chunks ? chunk_first[c + 1] : n;
+    const auto base = static_cast<uint32_t>(sightings.size());
+    for (size_t i = first; i < last; ++i) sighting_offsets[i] += base;
+    sightings.insert(sightings.end(), chunk_sightings[c].begin(), chunk_sightings[c].end());
+  }
+  sighting_offsets[n] = static_cast<uint32_t>(sightings.size());
+  for (uint32_t i = 0; i < n; ++i) {
+    for (uint32_t s = sighting_offsets[i]; s < sighting_offsets[i + 1]; ++s) {
       TargetState& t = states[sightings[s].id.value];
       if (t.found) continue;
       t.found = true;
@@ -409,7 +434,6 @@ void World::Impl::DetectTargets(double time_s, uint64_t round) {
       t.found_by = VehicleId{i};
     }
   }
-  sighting_offsets[alive.size()] = static_cast<uint32_t>(sightings.size());
 }
 
 void World::Impl::DetectContacts() {
@@ -423,8 +447,8 @@ void World::Impl::DetectContacts() {
 
   // no contact to follow, and a gap even between the closest of those pairs: no two bodies
   // touch, since a pair that touches now was within touch + 2·v_max·dt before the step
-  const bool covered = proximity.range_m() >= touch_m + 4.0 * config.profile.v_max_m_s * config.dt_s +
-                                                  contact_slop_m;
+  const bool covered = proximity.range_m() >=
+                       touch_m + 4.0 * config.profile.v_max_m_s * config.dt_s + contact_slop_m;
   if (covered && contacts_before.empty() && gap_m > 0.0) {
     DetectWallContacts();
     return;
@@ -453,26 +477,34 @@ void World::Impl::DetectWallContacts() {
   // in contact until it is a slop away, so a vehicle pressed against a wall counts once
   const Box& box = config.region;
   const double r = config.profile.radius_m;
-  for (uint32_t i = 0; i < positions.size(); ++i) {
-    const Vec3& p = positions[i];
-    const double faces[6] = {p.x - box.min.x, box.max.x - p.x, p.y - box.min.y,
-                             box.max.y - p.y, p.z - box.min.z, box.max.z - p.z};
-    uint8_t touch = 0;
-    for (int f = 0; f < 6; ++f) {
-      const bool was = (wall_touch[i] >> f) & 1u;
-      const bool now = faces[f] < r + 1e-6;
-      if (now && !was) ++snapshot.wall_contacts;
-      if (now || (was && faces[f] < r + contact_slop_m)) touch |= static_cast<uint8_t>(1u << f);
-    }
-    wall_touch[i] = touch;
-  }
+  const unsigned chunks =
+      workers.ForRanges(positions.size(), [&](unsigned chunk, size_t first, size_t last) {
+        uint64_t onsets = 0;
+        for (size_t i = first; i < last; ++i) {
+          const Vec3& p = positions[i];
+          const double faces[6] = {p.x - box.min.x, box.max.x - p.x, p.y - box.min.y,
+                                   box.max.y - p.y, p.z - box.min.z, box.max.z - p.z};
+          uint8_t touch = 0;
+          for (int f = 0; f < 6; ++f) {
+            const bool was = (wall_touch[i] >> f) & 1u;
+            const bool now = faces[f] < r + 1e-6;
+            if (now && !was) ++onsets;
+            if (now || (was && faces[f] < r + contact_slop_m))
+              touch |= static_cast<uint8_t>(1u << f);
+          }
+          wall_touch[i] = touch;
+        }
+        wall_onsets[chunk] = onsets;
+      });
+  for (unsigned c = 0; c < chunks; ++c) snapshot.wall_contacts += wall_onsets[c];
 }
 
 void World::Impl::MoveTargets(double end_time_s) { targets.Move(config.dt_s, end_time_s); }
 
 void World::Impl::Record() {
   bool all_at_goal = true;
-  for (uint32_t i = 0; i < alive.size(); ++i) all_at_goal = all_at_goal && (!alive[i] || at_goal[i]);
+  for (uint32_t i = 0; i < alive.size(); ++i)
+    all_at_goal = all_at_goal && (!alive[i] || at_goal[i]);
   clock.EndTick(all_at_goal);
   snapshot.round_timeouts = clock.timeouts();
   snapshot.tick = clock.tick();

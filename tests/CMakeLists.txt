@@ -58,6 +58,8 @@ swarm3d_add_test(engine_targets_test SOURCES engine/targets_test.cpp LIBS swarm3
 swarm3d_add_test(engine_world_test SOURCES engine/world_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_worker_pool_test SOURCES engine/worker_pool_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_bullet_abi_test SOURCES engine/bullet_abi_test.cpp LIBS swarm3d::bullet)
+swarm3d_add_test(engine_physics_test SOURCES engine/physics_test.cpp
+  LIBS swarm3d::engine swarm3d::bullet)
 swarm3d_add_test(coverage_test SOURCES controllers/coverage_test.cpp
   LIBS swarm3d::coverage swarm3d::scenarios)
 swarm3d_add_test(spread_rules_test SOURCES controllers/spread_rules_test.cpp LIBS swarm3d::coverage)

@@ -25,6 +25,28 @@ TEST(WorkerPool, EveryIndexRunsOnceWhateverTheThreadCount) {
   }
 }
 
+TEST(WorkerPool, RangesAreContiguousInIndexOrderOnePerThread) {
+  for (unsigned threads : {1u, 2u, 3u}) {
+    WorkerPool pool(threads);
+    for (size_t n : {0u, 5u, 32u, 1001u}) {
+      std::vector<std::pair<size_t, size_t>> ranges(threads, {~size_t{0}, 0});
+      const unsigned used = pool.ForRanges(n, [&](unsigned chunk, size_t begin, size_t end) {
+        ASSERT_LT(chunk, threads);
+        ranges[chunk] = {begin, end};
+      });
+      const unsigned expected = n < 32 ? 1 : threads;
+      ASSERT_EQ(used, expected) << threads << " " << n;
+      size_t next = 0;
+      for (unsigned c = 0; c < used; ++c) {
+        EXPECT_EQ(ranges[c].first, next) << threads << " " << n << " " << c;
+        EXPECT_LE(ranges[c].first, ranges[c].second);
+        next = ranges[c].second;
+      }
+      EXPECT_EQ(next, n);
+    }
+  }
+}
+
 TEST(WorkerPool, LongLoopsUseTheWorkersShortOnesStayOnTheCaller) {
   WorkerPool pool(2);
   const std::thread::id caller = std::this_thread::get_id();

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -78,7 +79,9 @@ struct Fleet {
     owned.push_back(std::move(a));
   }
   template <typename A>
-  A& at(size_t i) { return static_cast<A&>(*owned[i]); }
+  A& at(size_t i) {
+    return static_cast<A&>(*owned[i]);
+  }
 };
 
 Fleet FnFleet(uint32_t n, const std::function<Decision(const Observation&)>& fn) {
@@ -196,23 +199,26 @@ TEST(World, NoVehicleLeavesTheRegionEvenPressedAtWallsAndCorners) {
     SCOPED_TRACE(p.name);
     // four vehicles aim past corners and faces, four fly random commands
     const std::vector<Vec3> aims{{50, 50, 50}, {-50, -50, -50}, {6, 5, 100}, {-100, 5, 4}};
-    WorldConfig c = ListWorld({{2, 2, 2}, {10, 8, 6}, {6, 5, 4}, {3, 7, 5},
-                               {4, 4, 4}, {8, 6, 3}, {5, 2, 6}, {9, 3, 2}},
-                              p, region);
+    WorldConfig c = ListWorld(
+        {{2, 2, 2}, {10, 8, 6}, {6, 5, 4}, {3, 7, 5}, {4, 4, 4}, {8, 6, 3}, {5, 2, 6}, {9, 3, 2}},
+        p, region);
     World world(c, kEveryTick);
     Fleet f;
     for (const Vec3& aim : aims) {
-      f.Add(std::make_unique<FnAgent>([aim, &p](const Observation& o) { return SteerAt(o, aim, p); }));
+      f.Add(std::make_unique<FnAgent>(
+          [aim, &p](const Observation& o) { return SteerAt(o, aim, p); }));
     }
     for (uint32_t i = 4; i < 8; ++i) f.Add(std::make_unique<RandomAgent>(5, i));
     double deepest_m = 0;  // deepest penetration of a sphere into a wall
     for (int k = 0; k < 3000; ++k) {
       world.Tick(f.agents);
       for (const VehicleState& s : world.snapshot().vehicles) {
-        ASSERT_TRUE(region.Contains(s.pose.position_m)) << "tick " << k << " vehicle " << s.id.value;
+        ASSERT_TRUE(region.Contains(s.pose.position_m))
+            << "tick " << k << " vehicle " << s.id.value;
         const Vec3 q = s.pose.position_m;
-        const double clearance = std::min({q.x - region.min.x, region.max.x - q.x, q.y - region.min.y,
-                                           region.max.y - q.y, q.z - region.min.z, region.max.z - q.z});
+        const double clearance =
+            std::min({q.x - region.min.x, region.max.x - q.x, q.y - region.min.y,
+                      region.max.y - q.y, q.z - region.min.z, region.max.z - q.z});
         deepest_m = std::max(deepest_m, p.radius_m - clearance);
       }
     }
@@ -317,7 +323,8 @@ TEST(World, MessageLossRateMatchesItsProbability) {
     const double sent = 20.0 * 19.0 * (rounds - 1);
     const double p = 1.0 - loss;
     // binomial: within 4 standard deviations
-    EXPECT_NEAR(static_cast<double>(received), sent * p, 4.0 * std::sqrt(sent * p * (1 - p)) + 1e-9);
+    EXPECT_NEAR(static_cast<double>(received), sent * p,
+                4.0 * std::sqrt(sent * p * (1 - p)) + 1e-9);
   }
 }
 
@@ -375,7 +382,11 @@ TEST(World, AllDoneNeedsEveryLiveAgentDone) {
   c.comms.failures.at = {{VehicleId{1}, 0.1}};
   World world(c, kEveryTick);
   Fleet f;
-  f.Add(std::make_unique<FnAgent>([](const Observation&) { Decision d; d.done = true; return d; }));
+  f.Add(std::make_unique<FnAgent>([](const Observation&) {
+    Decision d;
+    d.done = true;
+    return d;
+  }));
   f.Add(std::make_unique<FnAgent>([](const Observation&) { return Decision{}; }));
   world.Tick(f.agents);
   EXPECT_FALSE(world.all_done());
@@ -403,7 +414,11 @@ TEST(World, ArrivalRoundsEndWhenEveryLiveAgentIsAtGoal) {
   EXPECT_EQ(world.rounds_completed(), 10u);
   // a round nobody finishes ends at the timeout (0.2 s = 20 ticks)
   World slow(c, {RoundRule::Kind::kArrival, 0.01, 0.2});
-  Fleet never = FnFleet(2, [](const Observation&) { Decision d; d.at_goal = false; return d; });
+  Fleet never = FnFleet(2, [](const Observation&) {
+    Decision d;
+    d.at_goal = false;
+    return d;
+  });
   for (int k = 0; k < 40; ++k) slow.Tick(never.agents);
   EXPECT_EQ(slow.rounds_completed(), 2u);
 }
@@ -538,6 +553,78 @@ TEST(World, SameSeedGivesTheSameStateHashAndTheGoldenOne) {
   World w(other, kEveryTick);
   World v(DeterminismWorld(), kEveryTick);
   EXPECT_NE(w.StateHash(), v.StateHash());
+}
+
+// RandomAgent's commands, and a running hash of everything it is shown each tick
+class WitnessAgent : public Agent {
+ public:
+  WitnessAgent(uint64_t seed, uint32_t id) : random_(seed, id) {}
+  void Reset(const AgentContext&) override {}
+  Decision Step(const Observation& o) override {
+    auto mix = [this](double v) {
+      uint64_t state = hash ^ std::bit_cast<uint64_t>(v);
+      hash = SplitMix64(state);
+    };
+    auto mix3 = [&](const Vec3& v) { mix(v.x), mix(v.y), mix(v.z); };
+    mix3(o.self.pose.position_m);
+    mix(o.self.speed_m_s);
+    for (const TargetSighting& t : o.sightings) mix(t.id.value), mix3(t.position_m);
+    for (const ProximitySighting& p : o.proximity)
+      mix3(p.relative_position_m), mix3(p.relative_velocity_m_s);
+    for (const WallSighting& w : o.walls) mix3(w.inward_normal), mix(w.distance_m);
+    for (const Message& m : o.inbox) mix(m.from.value);
+    Decision d = random_.Step(o);
+    if (o.round_start) d.broadcast = std::make_shared<MessagePayload>();
+    return d;
+  }
+  uint64_t hash = 0;
+
+ private:
+  RandomAgent random_;
+};
+
+// everything a run of a crowded world shows: state, counters, targets, what each agent saw
+std::vector<uint64_t> CrowdRun(unsigned threads, uint32_t static_targets, double noise_m) {
+  WorldConfig c;
+  c.seed = 11;
+  c.region = {{0, 0, 0}, {14, 14, 7}};
+  c.vehicle_count = 200;
+  c.profile = *FindProfile("quadrotor");
+  c.placement.box = c.region;
+  c.placement.min_spacing_m = 0.8;
+  c.comms.range_m = 6;
+  c.comms.loss = 0.1;
+  c.comms.failures.random_rate_per_s = 0.5;
+  c.comms.failures.random_max = 10;
+  c.sensing.range_m = 3;
+  c.sensing.proximity_noise_m = noise_m;
+  c.sensing.proximity_range_m = 2.0;
+  c.targets.static_count = static_targets;
+  c.targets.moving_count = 4;
+  World world(c, {RoundRule::Kind::kPeriodic, 0.05, 60.0}, threads);
+  Fleet f;
+  for (uint32_t i = 0; i < c.vehicle_count; ++i) f.Add(std::make_unique<WitnessAgent>(11, i));
+  for (int k = 0; k < 150; ++k) world.Tick(f.agents);
+  const Snapshot& s = world.snapshot();
+  std::vector<uint64_t> out = {world.StateHash(), s.collisions, s.wall_contacts,
+                               std::bit_cast<uint64_t>(s.min_separation_m)};
+  for (const TargetState& t : s.targets)
+    out.push_back(t.found_by.value ^ (t.first_detect_round << 32));
+  for (uint32_t i = 0; i < c.vehicle_count; ++i) out.push_back(f.at<WitnessAgent>(i).hash);
+  return out;
+}
+
+TEST(World, AnyThreadCountSensesMovesAndCountsTheSame) {
+  // 200 quadrotors flying wild commands in a small box: contacts, wall contacts, failures, lost
+  // messages, targets by grid (40) and by direct scan (6), proximity noise off and on
+  for (const auto& [targets, noise] : {std::pair{40u, 0.0}, std::pair{2u, 0.05}}) {
+    SCOPED_TRACE(targets);
+    const std::vector<uint64_t> one = CrowdRun(1, targets, noise);
+    EXPECT_GT(one[1], 0u) << "the crowd should collide";
+    EXPECT_GT(one[2], 0u) << "and touch the walls";
+    for (unsigned threads : {2u, 3u})
+      EXPECT_EQ(CrowdRun(threads, targets, noise), one) << threads << " threads";
+  }
 }
 
 TEST(World, MismatchedAgentCountIsAnError) {
