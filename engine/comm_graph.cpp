@@ -1,7 +1,9 @@
 #include "engine/comm_graph.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace swarm3d::engine {
@@ -50,7 +52,8 @@ void UniformGrid::Build(std::span<const Vec3> points, std::span<const uint8_t> i
     cell *= std::max(1.01, std::cbrt(cells / max_cells));
   }
   inv_cell_ = 1.0 / cell;
-  for (int a = 0; a < 3; ++a) dims_[a] = static_cast<int64_t>(std::floor(extent[a] * inv_cell_)) + 1;
+  for (int a = 0; a < 3; ++a)
+    dims_[a] = static_cast<int64_t>(std::floor(extent[a] * inv_cell_)) + 1;
   const size_t cell_count = static_cast<size_t>(dims_[0] * dims_[1] * dims_[2]);
 
   // counting sort: count per cell, prefix sums, then place points in ascending index order
@@ -88,15 +91,31 @@ void CommGraph::Build(std::span<const Vec3> positions, std::span<const uint8_t> 
 
 void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t> include,
                        double range_m, double skin_m,
-                       std::vector<std::pair<uint32_t, uint32_t>>* links) {
+                       std::vector<std::pair<uint32_t, uint32_t>>* links, WorkerPool* pool) {
+  // the per-point passes below write only their own slots: on the pool's threads when given
+  auto each = [pool](size_t count, const std::function<void(size_t, size_t)>& range) {
+    if (pool == nullptr || count < kMinParallelCheap) {
+      range(0, count);
+    } else {
+      pool->ForRanges(count, [&](unsigned, size_t begin, size_t end) { range(begin, end); });
+    }
+  };
   const size_t n = positions.size();
   // the candidates stay valid while no included point has moved skin/2 since they were built
   // and no point has joined: then every pair within R now was within R + skin then
   bool valid = built_range_m_ == range_m && built_skin_m_ == skin_m && built_at_.size() == n;
-  const double limit2 = 0.25 * skin_m * skin_m;
-  for (size_t i = 0; valid && i < n; ++i) {
-    if (!Included(include, i)) continue;
-    valid = built_include_[i] != 0 && SquaredNorm(positions[i] - built_at_[i]) <= limit2;
+  if (valid) {
+    const double limit2 = 0.25 * skin_m * skin_m;
+    std::atomic<bool> moved{false};
+    each(n, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end && !moved.load(std::memory_order_relaxed); ++i) {
+        if (!Included(include, i)) continue;
+        if (built_include_[i] == 0 || SquaredNorm(positions[i] - built_at_[i]) > limit2) {
+          moved.store(true, std::memory_order_relaxed);
+        }
+      }
+    });
+    valid = !moved.load();
   }
   if (!valid) {
     BuildLists(positions, include, range_m + skin_m, candidate_offsets_, candidates_);
@@ -128,49 +147,69 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
   const size_t slots = slot_index_.size();
   slot_position_.resize(slots);
   slot_include_.resize(slots);
-  for (size_t k = 0; k < slots; ++k) {
-    slot_position_[k] = positions[slot_index_[k]];
-    slot_include_[k] = Included(include, slot_index_[k]) ? 1 : 0;
-  }
+  each(slots, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      slot_position_[k] = positions[slot_index_[k]];
+      slot_include_[k] = Included(include, slot_index_[k]) ? 1 : 0;
+    }
+  });
 
   // exact graph: each point's candidates (sorted by index) filtered by the current distances
   // and inclusion, swept in cell order; the kept ones are packed at the front of each list
   const double r2 = range_m * range_m;
   kept_.resize(slot_candidates_.size());
-  kept_count_.assign(slots, 0);
-  for (size_t k = 0; k < slots; ++k) {
-    if (!slot_include_[k]) continue;
-    const Vec3 p = slot_position_[k];
-    const uint32_t base = slot_offsets_[k];
-    uint32_t kept = 0;
-    for (uint32_t c = base; c < slot_offsets_[k + 1]; ++c) {
-      const uint32_t s = slot_candidates_[c];
-      kept_[base + kept] = slot_index_[s];
-      kept += (slot_include_[s] && SquaredNorm(slot_position_[s] - p) <= r2) ? 1 : 0;
+  kept_count_.resize(slots);
+  each(slots, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      uint32_t kept = 0;
+      if (slot_include_[k]) {
+        const Vec3 p = slot_position_[k];
+        const uint32_t base = slot_offsets_[k];
+        for (uint32_t c = base; c < slot_offsets_[k + 1]; ++c) {
+          const uint32_t s = slot_candidates_[c];
+          kept_[base + kept] = slot_index_[s];
+          kept += (slot_include_[s] && SquaredNorm(slot_position_[s] - p) <= r2) ? 1 : 0;
+        }
+      }
+      kept_count_[k] = kept;
     }
-    kept_count_[k] = kept;
-  }
+  });
 
-  // CSR in index order; the j > i of each sorted list are its links
+  // CSR in index order: the offsets (and the links' offsets: the j > i of each sorted list)
+  // on one thread, the lists copied in parallel
   offsets_.resize(n + 1);
   offsets_[0] = 0;
-  adjacency_.resize(kept_.size());
-  if (links != nullptr) links->resize(kept_.size() / 2);
+  if (links != nullptr) link_offsets_.resize(n + 1);
   size_t m = 0, e = 0;
   for (uint32_t i = 0; i < n; ++i) {
     const uint32_t k = point_slot_[i];
-    if (k != kExcluded) {
-      const uint32_t* list = kept_.data() + slot_offsets_[k];
-      for (uint32_t t = 0; t < kept_count_[k]; ++t) {
-        const uint32_t j = list[t];
-        adjacency_[m++] = j;
-        if (links != nullptr && j > i) (*links)[e++] = {i, j};
-      }
+    const uint32_t count = k != kExcluded ? kept_count_[k] : 0;
+    if (links != nullptr) {
+      link_offsets_[i] = static_cast<uint32_t>(e);
+      const uint32_t* list = count > 0 ? kept_.data() + slot_offsets_[k] : nullptr;
+      e += static_cast<size_t>(list + count - std::upper_bound(list, list + count, i));
     }
+    m += count;
     offsets_[i + 1] = static_cast<uint32_t>(m);
   }
   adjacency_.resize(m);
   if (links != nullptr) links->resize(e);
+  each(n, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const uint32_t k = point_slot_[i];
+      if (k == kExcluded) continue;
+      const uint32_t* list = kept_.data() + slot_offsets_[k];
+      std::copy(list, list + kept_count_[k], adjacency_.begin() + offsets_[i]);
+      if (links != nullptr) {
+        auto out = links->begin() + link_offsets_[i];
+        for (const uint32_t* j =
+                 std::upper_bound(list, list + kept_count_[k], static_cast<uint32_t>(i));
+             j != list + kept_count_[k]; ++j) {
+          *out++ = {static_cast<uint32_t>(i), *j};
+        }
+      }
+    }
+  });
 }
 
 void CommGraph::BuildLists(std::span<const Vec3> positions, std::span<const uint8_t> include,
@@ -241,7 +280,8 @@ void CommGraph::Links(std::vector<std::pair<uint32_t, uint32_t>>& links) const {
   auto out = links.begin();
   for (uint32_t i = 0; i < size(); ++i) {
     const std::span<const uint32_t> list = Neighbours(i);
-    for (auto j = std::upper_bound(list.begin(), list.end(), i); j != list.end(); ++j) *out++ = {i, *j};
+    for (auto j = std::upper_bound(list.begin(), list.end(), i); j != list.end(); ++j)
+      *out++ = {i, *j};
   }
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/types.h"
+#include "engine/worker_pool.h"
 
 namespace swarm3d::engine {
 
@@ -73,8 +74,10 @@ class CommGraph {
   /// grid) that are reused while no point has moved more than skin_m/2 since they were built:
   /// a cheap O(N) filter on most calls when the points move little between calls. When links
   /// is given, it also receives the edges as Links would write them (in the same pass).
+  /// With a pool, its per-point passes run on the pool's threads (the same graph for any count).
   void Update(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m,
-              double skin_m, std::vector<std::pair<uint32_t, uint32_t>>* links = nullptr);
+              double skin_m, std::vector<std::pair<uint32_t, uint32_t>>* links = nullptr,
+              WorkerPool* pool = nullptr);
   /// Builds the same graph by checking every pair, O(N²); for tests and benchmarks.
   void BuildBruteForce(std::span<const Vec3> positions, std::span<const uint8_t> include,
                        double range_m);
@@ -84,7 +87,9 @@ class CommGraph {
     return {adjacency_.data() + offsets_[i], adjacency_.data() + offsets_[i + 1]};
   }
   /// Number of points the graph was built over (included or not).
-  uint32_t size() const { return static_cast<uint32_t>(offsets_.empty() ? 0 : offsets_.size() - 1); }
+  uint32_t size() const {
+    return static_cast<uint32_t>(offsets_.empty() ? 0 : offsets_.size() - 1);
+  }
   /// Number of undirected edges.
   size_t edge_count() const { return adjacency_.size() / 2; }
   /// Writes every edge once as (i, j) with i < j, in ascending order, into links (reusing it).
@@ -92,11 +97,11 @@ class CommGraph {
 
  private:
   // builds sorted CSR lists of every pair within range_m with the grid
-  void BuildLists(std::span<const Vec3> positions, std::span<const uint8_t> include,
-                  double range_m, std::vector<uint32_t>& offsets, std::vector<uint32_t>& adjacency);
+  void BuildLists(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m,
+                  std::vector<uint32_t>& offsets, std::vector<uint32_t>& adjacency);
 
   UniformGrid grid_;
-  std::vector<uint32_t> offsets_;    // CSR: Neighbours(i) = adjacency_[offsets_[i], offsets_[i+1])
+  std::vector<uint32_t> offsets_;  // CSR: Neighbours(i) = adjacency_[offsets_[i], offsets_[i+1])
   std::vector<uint32_t> adjacency_;
   std::vector<uint32_t> scratch_;        // each pair once: later neighbours of each cell slot
   std::vector<uint32_t> scratch_start_;  // where cell slot k's list starts in scratch_
@@ -115,6 +120,7 @@ class CommGraph {
   std::vector<uint8_t> slot_include_;      // current inclusion in cell order
   std::vector<uint32_t> kept_;             // filtered lists (point indices), at slot_offsets_
   std::vector<uint32_t> kept_count_;       // length of each filtered list
+  std::vector<uint32_t> link_offsets_;     // where each point's links (j > i) start
   double built_range_m_ = -1.0;
   double built_skin_m_ = 0.0;
 };
@@ -137,7 +143,8 @@ void UniformGrid::ForEachRunWithin(const Vec3& p, double radius_m, F&& f, size_t
   int64_t own_row = -1;
   if (later_than != kAll) {
     own_row = (std::min(CellCoord(p.z, origin_.z), dims_[2] - 1) * dims_[1] +
-               std::min(CellCoord(p.y, origin_.y), dims_[1] - 1)) * dims_[0];
+               std::min(CellCoord(p.y, origin_.y), dims_[1] - 1)) *
+              dims_[0];
   }
   // slice the ball row by row: a row of x cells is contiguous in cell order, and only the x
   // cells the ball reaches in that row are scanned
@@ -175,7 +182,7 @@ void UniformGrid::ForEachWithin(const Vec3& p, double radius_m, F&& f) const {
 }
 
 inline size_t UniformGrid::AppendRun(const Vec3& p, double r2, uint32_t begin, uint32_t end,
-                                    std::vector<uint32_t>& buffer, size_t used) const {
+                                     std::vector<uint32_t>& buffer, size_t used) const {
   if (buffer.size() < used + (end - begin)) buffer.resize(2 * (used + (end - begin)));
   // branch-free: write every candidate, keep it only when it is within range
   uint32_t* dst = buffer.data();
@@ -186,8 +193,8 @@ inline size_t UniformGrid::AppendRun(const Vec3& p, double r2, uint32_t begin, u
   return used;
 }
 
-inline size_t UniformGrid::AppendWithin(const Vec3& p, double radius_m, std::vector<uint32_t>& buffer,
-                                        size_t used) const {
+inline size_t UniformGrid::AppendWithin(const Vec3& p, double radius_m,
+                                        std::vector<uint32_t>& buffer, size_t used) const {
   const double r2 = radius_m * radius_m;
   ForEachRunWithin(p, radius_m, [&](uint32_t begin, uint32_t end) {
     used = AppendRun(p, r2, begin, end, buffer, used);
@@ -195,8 +202,8 @@ inline size_t UniformGrid::AppendWithin(const Vec3& p, double radius_m, std::vec
   return used;
 }
 
-inline size_t UniformGrid::AppendLaterWithin(size_t k, double radius_m, std::vector<uint32_t>& buffer,
-                                             size_t used) const {
+inline size_t UniformGrid::AppendLaterWithin(size_t k, double radius_m,
+                                             std::vector<uint32_t>& buffer, size_t used) const {
   const double r2 = radius_m * radius_m;
   const Vec3 p = position_[k];
   ForEachRunWithin(

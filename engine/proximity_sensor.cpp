@@ -17,7 +17,7 @@ ProximitySensor::ProximitySensor(const Box& region, double range_m, double noise
 void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec3> velocities,
                             std::span<const uint8_t> sensing, double radius_m, WorkerPool& pool) {
   const auto n = static_cast<uint32_t>(positions.size());
-  pairs_.Update(positions, {}, range_m_, skin_m_);
+  pairs_.Update(positions, {}, range_m_, skin_m_, nullptr, &pool);
   auto senses = [&](size_t i) { return sensing.empty() || sensing[i] != 0; };
   // the walls: distance from the centre to each face (−x, +x, −y, +y, −z, +z)
   auto faces = [&](const Vec3& p, double(&d)[6]) {
@@ -28,17 +28,21 @@ void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec
   // how many sightings each vehicle gets, then where they go (CSR)
   vehicle_offsets_.resize(n + 1);
   wall_offsets_.resize(n + 1);
-  pool.For(n, [&](size_t i) {
-    uint32_t walls = 0;
-    if (senses(i)) {
-      double d[6];
-      faces(positions[i], d);
-      for (double f : d) walls += f <= range_m_ ? 1 : 0;
-    }
-    vehicle_offsets_[i + 1] =
-        senses(i) ? static_cast<uint32_t>(pairs_.Neighbours(static_cast<uint32_t>(i)).size()) : 0;
-    wall_offsets_[i + 1] = walls;
-  });
+  pool.For(
+      n,
+      [&](size_t i) {
+        uint32_t walls = 0;
+        if (senses(i)) {
+          double d[6];
+          faces(positions[i], d);
+          for (double f : d) walls += f <= range_m_ ? 1 : 0;
+        }
+        vehicle_offsets_[i + 1] =
+            senses(i) ? static_cast<uint32_t>(pairs_.Neighbours(static_cast<uint32_t>(i)).size())
+                      : 0;
+        wall_offsets_[i + 1] = walls;
+      },
+      kMinParallelCheap);
   vehicle_offsets_[0] = wall_offsets_[0] = 0;
   for (uint32_t i = 0; i < n; ++i) {
     vehicle_offsets_[i + 1] += vehicle_offsets_[i];
@@ -80,7 +84,7 @@ void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec
   if (noisy) {
     for (uint32_t i = 0; i < n; ++i) fill(i);
   } else {
-    pool.For(n, fill);
+    pool.For(n, fill, kMinParallelCheap);
   }
 }
 

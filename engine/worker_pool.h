@@ -10,6 +10,11 @@
 
 namespace swarm3d::engine {
 
+/// The fewest iterations of a cheap loop (tens to hundreds of ns an index, the World's
+/// per-vehicle stages) worth splitting: below it a second thread's wake-up costs more than it
+/// saves (bench_engine, N = 100).
+inline constexpr size_t kMinParallelCheap = 512;
+
 class WorkerPool {
  public:
   /// threads ≤ 1: no worker threads, For runs on the calling thread.

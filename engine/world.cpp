@@ -259,30 +259,36 @@ void World::Impl::ApplyFailures() {
 
 void World::Impl::Sense() {
   const bool round_start = clock.round_start();
-  workers.For(observations.size(), [&](size_t i) {
-    Observation& o = observations[i];
-    o.time_s = clock.time_s();
-    o.tick = clock.tick();
-    o.round = clock.round();
-    o.round_start = round_start;
-    o.self = snapshot.vehicles[i];
-    o.inbox = {};
-    o.sightings = {sightings.data() + sighting_offsets[i],
-                   sightings.data() + sighting_offsets[i + 1]};
-  });
+  workers.For(
+      observations.size(),
+      [&](size_t i) {
+        Observation& o = observations[i];
+        o.time_s = clock.time_s();
+        o.tick = clock.tick();
+        o.round = clock.round();
+        o.round_start = round_start;
+        o.self = snapshot.vehicles[i];
+        o.inbox = {};
+        o.sightings = {sightings.data() + sighting_offsets[i],
+                       sightings.data() + sighting_offsets[i + 1]};
+      },
+      kMinParallelCheap);
 }
 
 void World::Impl::SenseProximity() {
   proximity.Sense(positions, velocities, alive, config.profile.radius_m, workers);
-  workers.For(observations.size(), [&](size_t i) {
-    observations[i].proximity = proximity.Vehicles(static_cast<uint32_t>(i));
-    observations[i].walls = proximity.Walls(static_cast<uint32_t>(i));
-  });
+  workers.For(
+      observations.size(),
+      [&](size_t i) {
+        observations[i].proximity = proximity.Vehicles(static_cast<uint32_t>(i));
+        observations[i].walls = proximity.Walls(static_cast<uint32_t>(i));
+      },
+      kMinParallelCheap);
 }
 
 void World::Impl::Communicate() {
   // the graph among live vehicles at this round start
-  graph.Update(positions, alive, config.comms.range_m, comm_skin_m, &snapshot.links);
+  graph.Update(positions, alive, config.comms.range_m, comm_skin_m, &snapshot.links, &workers);
 
   // each live vehicle hears its live neighbours' last round-start broadcasts, each message lost
   // independently with probability comms.loss; inbox in sender id order. slots are overwritten
@@ -333,25 +339,31 @@ void World::Impl::Decide(std::span<Agent* const> agents) {
 
 void World::Impl::Actuate() {
   // each vehicle sets only its own body
-  workers.For(vehicles.size(), [&](size_t i) {
-    if (alive[i]) {
-      vehicles[i].Actuate(commands[i], config.dt_s, snapshot.vehicles[i]);
-    } else {
-      vehicles[i].Halt();
-    }
-  });
+  workers.For(
+      vehicles.size(),
+      [&](size_t i) {
+        if (alive[i]) {
+          vehicles[i].Actuate(commands[i], config.dt_s, snapshot.vehicles[i]);
+        } else {
+          vehicles[i].Halt();
+        }
+      },
+      kMinParallelCheap);
 }
 
 void World::Impl::StepPhysics() { physics.Step(config.dt_s); }
 
 void World::Impl::ReadBack() {
   const double inv_dt = 1.0 / config.dt_s;
-  workers.For(vehicles.size(), [&](size_t i) {
-    vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
-    const Vec3 p = snapshot.vehicles[i].pose.position_m;
-    velocities[i] = (p - positions[i]) * inv_dt;
-    positions[i] = p;
-  });
+  workers.For(
+      vehicles.size(),
+      [&](size_t i) {
+        vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
+        const Vec3 p = snapshot.vehicles[i].pose.position_m;
+        velocities[i] = (p - positions[i]) * inv_dt;
+        positions[i] = p;
+      },
+      kMinParallelCheap);
 }
 
 void World::Impl::DetectTargets(double time_s, uint64_t round) {
@@ -378,8 +390,9 @@ void World::Impl::DetectTargets(double time_s, uint64_t round) {
   // order, so the joined buffer is the one-thread one)
   const bool at_vertices = config.sensing.detect == DetectMode::kAtVertices;
   const double rs2 = rs * rs;
-  const unsigned chunks =
-      workers.ForRanges(alive.size(), [&](unsigned chunk, size_t first, size_t last) {
+  const unsigned chunks = workers.ForRanges(
+      alive.size(),
+      [&](unsigned chunk, size_t first, size_t last) {
         std::vector<TargetSighting>& out = chunk_sightings[chunk];
         out.clear();
         chunk_first[chunk] = static_cast<uint32_t>(first);
@@ -412,7 +425,8 @@ void World::Impl::DetectTargets(double time_s, uint64_t round) {
             }
           }
         }
-      });
+      },
+      kMinParallelCheap);
 
   // join the chunks; then, in vehicle id order, the first to see a target finds it
   const size_t n = alive.size();
@@ -453,7 +467,7 @@ void World::Impl::DetectContacts() {
     DetectWallContacts();
     return;
   }
-  near_pairs.Update(positions, {}, touch_m + contact_slop_m, touch_m);
+  near_pairs.Update(positions, {}, touch_m + contact_slop_m, touch_m, nullptr, &workers);
   contacts_now.clear();
   auto before = contacts_before.begin();
   for (uint32_t i = 0; i < near_pairs.size(); ++i) {
@@ -477,8 +491,9 @@ void World::Impl::DetectWallContacts() {
   // in contact until it is a slop away, so a vehicle pressed against a wall counts once
   const Box& box = config.region;
   const double r = config.profile.radius_m;
-  const unsigned chunks =
-      workers.ForRanges(positions.size(), [&](unsigned chunk, size_t first, size_t last) {
+  const unsigned chunks = workers.ForRanges(
+      positions.size(),
+      [&](unsigned chunk, size_t first, size_t last) {
         uint64_t onsets = 0;
         for (size_t i = first; i < last; ++i) {
           const Vec3& p = positions[i];
@@ -495,7 +510,8 @@ void World::Impl::DetectWallContacts() {
           wall_touch[i] = touch;
         }
         wall_onsets[chunk] = onsets;
-      });
+      },
+      kMinParallelCheap);
   for (unsigned c = 0; c < chunks; ++c) snapshot.wall_contacts += wall_onsets[c];
 }
 

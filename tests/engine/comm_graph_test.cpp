@@ -22,7 +22,8 @@ void ExpectSameGraph(const CommGraph& a, const CommGraph& b) {
   for (uint32_t i = 0; i < a.size(); ++i) {
     const auto na = a.Neighbours(i);
     const auto nb = b.Neighbours(i);
-    ASSERT_EQ(std::vector<uint32_t>(na.begin(), na.end()), std::vector<uint32_t>(nb.begin(), nb.end()))
+    ASSERT_EQ(std::vector<uint32_t>(na.begin(), na.end()),
+              std::vector<uint32_t>(nb.begin(), nb.end()))
         << "neighbours of " << i;
   }
 }
@@ -103,24 +104,30 @@ TEST(CommGraph, RebuildReusesBuffers) {
 TEST(CommGraph, UpdateEqualsBruteForceAsPointsMoveAndDrop) {
   // small moves reuse the candidate lists, big jumps and a returning point force a rebuild;
   // every step must equal the brute-force graph
-  auto points = RandomPoints(600, {{0, 0, 0}, {25, 25, 25}}, 21);
-  std::vector<uint8_t> include(points.size(), 1);
-  Rng rng(4);
-  CommGraph updated, brute;
-  std::vector<std::pair<uint32_t, uint32_t>> links, expected_links;
-  for (int step = 0; step < 60; ++step) {
-    const double move_m = step % 15 == 14 ? 3.0 : 0.1;
-    for (Vec3& p : points) p += rng.UnitSphere() * rng.Uniform(0.0, move_m);
-    if (step == 20) include[5] = include[77] = 0;
-    if (step == 40) include[5] = 1;
-    // every other step also asks for the links of the same pass
-    updated.Update(points, include, 2.5, 1.0, step % 2 == 0 ? &links : nullptr);
-    brute.BuildBruteForce(points, include, 2.5);
-    SCOPED_TRACE(step);
-    ExpectSameGraph(updated, brute);
-    if (step % 2 == 0) {
-      brute.Links(expected_links);
-      EXPECT_EQ(links, expected_links);
+  // (600 points, past kMinParallelCheap: with a pool of 1, 2 and 3 threads)
+  for (unsigned threads : {1u, 2u, 3u}) {
+    SCOPED_TRACE(threads);
+    WorkerPool pool(threads);
+    auto points = RandomPoints(600, {{0, 0, 0}, {25, 25, 25}}, 21);
+    std::vector<uint8_t> include(points.size(), 1);
+    Rng rng(4);
+    CommGraph updated, brute;
+    std::vector<std::pair<uint32_t, uint32_t>> links, expected_links;
+    for (int step = 0; step < 60; ++step) {
+      const double move_m = step % 15 == 14 ? 3.0 : 0.1;
+      for (Vec3& p : points) p += rng.UnitSphere() * rng.Uniform(0.0, move_m);
+      if (step == 20) include[5] = include[77] = 0;
+      if (step == 40) include[5] = 1;
+      // every other step also asks for the links of the same pass
+      updated.Update(points, include, 2.5, 1.0, step % 2 == 0 ? &links : nullptr,
+                     threads == 1 ? nullptr : &pool);
+      brute.BuildBruteForce(points, include, 2.5);
+      SCOPED_TRACE(step);
+      ExpectSameGraph(updated, brute);
+      if (step % 2 == 0) {
+        brute.Links(expected_links);
+        EXPECT_EQ(links, expected_links);
+      }
     }
   }
 }
