@@ -3,15 +3,19 @@
 // translate need. What the World and bench_engine's bare-Bullet column both step.
 //
 // A vehicle body never rotates under Bullet (angular factor 0; the heading is set, eq. 2), has no
-// damping, no gravity and no applied force: its velocity is set each tick (eq. 1) and changed
-// only by contacts. For such bodies three of Bullet's per-body passes reduce to one line, with
-// the same bits:
+// damping, no gravity and no applied force, never sleeps and has no motion state: its velocity
+// is set each tick (eq. 1) and changed only by contacts. For such bodies most of Bullet's
+// per-body passes reduce to one line or to nothing, with the same positions, bit for bit
+// (tests/engine/physics_test.cpp):
 //  - predicting and integrating the transform is origin + v·dt (btTransformUtil::integrateTransform
-//    with ω = 0 also round-trips the basis through a quaternion, which a sphere never notices);
-//  - applying gravity, damping and clearing forces add or scale by zero;
+//    with ω = 0 also round-trips the basis through a quaternion, which a sphere never notices, and
+//    proceedToTransform recomputes a world inertia that the angular factor 0 multiplies away);
+//  - applying gravity and damping and clearing forces add or scale by zero; saving kinematic
+//    state, updating activation and synchronizing motion states find nothing to do;
 //  - an island without a contact manifold or constraint needs no solver pass (its solver bodies
 //    would be written back unchanged). Islands are solved one at a time, as they are independent.
-// Bodies with a CCD motion threshold take Bullet's general path (swept-sphere CCD needs it).
+// A body with a CCD motion threshold, a motion state, a kinematic flag or the right to sleep
+// sends the world back to Bullet's general passes.
 //
 // The dbvt broadphase refits a moving proxy's tree leaf when its AABB leaves the leaf's fattened
 // box; Bullet's default fattening (gDbvtMargin, 5 cm) is one tick of a quadrotor's travel, so it
