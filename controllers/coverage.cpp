@@ -310,6 +310,7 @@ SpreadParams SpreadParamsFrom(const ParamSet& set) {
   if (!ParseNeighbourhood(set.Choice("neighbourhood"), p.neighbourhood)) {
     throw ParamError("neighbourhood", "unknown neighbourhood");
   }
+  RequireSpanningNeighbourhood(p.grid, p.neighbourhood);
   if (!ParseSpreadRule(set.Choice("rule"), p.rule)) throw ParamError("rule", "unknown rule");
   p.agreement_tolerance_m = set.Number("agreement_tolerance_m");
   p.agreement_rounds = static_cast<int>(set.Int("agreement_rounds"));

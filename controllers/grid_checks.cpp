@@ -49,6 +49,15 @@ double EstimatedGridVertices(GridKind kind, const engine::WorldConfig& world) {
   return (size.x + 2.0 * r) * (size.y + 2.0 * r) * (size.z + 2.0 * r) / GridCellVolume(kind, r);
 }
 
+void RequireSpanningNeighbourhood(GridKind kind, Neighbourhood neighbourhood) {
+  if (Lattice(kind, 1.0).NeighbourhoodSpansSpace(neighbourhood)) return;
+  throw ParamError("neighbourhood",
+                   "the " + std::string(GridName(kind)) +
+                       " grid's nearest neighbours are only the vertex above and the one below "
+                       "(1.155 R_s, closer than the in-layer 1.414 R_s), so vehicles could never "
+                       "leave their column; use face (its 8 neighbours) or index27");
+}
+
 void RequireUsableGrid(GridKind kind, const RunContext& run) {
   const engine::WorldConfig& w = run.world;
   const std::string grid(GridName(kind));

@@ -26,6 +26,10 @@ double EstimatedGridVertices(GridKind kind, const engine::WorldConfig& world);
 ///    vertex is not a grid, and a goal on it is met at once.
 void RequireUsableGrid(GridKind kind, const RunContext& run);
 
+/// Throws ParamError (key neighbourhood) when moves to the neighbourhood's vertices cannot reach
+/// every vertex: the hexagonal prism's nearest shell is its vertical pair only.
+void RequireSpanningNeighbourhood(GridKind kind, Neighbourhood neighbourhood);
+
 /// A remark when R_c/R_s is below what the grid needs for neighbouring vertices to be in range
 /// (the thesis's connectivity condition), else nothing.
 std::optional<ParamWarning> ConnectivityRemark(GridKind kind, const engine::WorldConfig& world);

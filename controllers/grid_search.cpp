@@ -496,6 +496,7 @@ SearchConfig SearchConfigFrom(const ParamSet& params, const RunContext& run) {
     throw ParamError("neighbourhood",
                      "unknown neighbourhood '" + params.Choice("neighbourhood") + "'");
   }
+  RequireSpanningNeighbourhood(config.grid, config.neighbourhood);
   config.vertex_set =
       params.Choice("vertex_set") == "inside" ? VertexSet::kInside : VertexSet::kCovering;
   RequireUsableGrid(config.grid, run);

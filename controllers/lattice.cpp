@@ -103,12 +103,9 @@ Offsets BuildOffsets(GridKind kind) {
   const double nearest_r = all.front().dist + 1e-9;
   for (const Candidate& c : all) {
     if (c.dist <= face_r) out.face.push_back(c.v);
-    if (kind == GridKind::kHexagonalPrism) {
-      // the hexagonal prism's "nearest" is its in-layer ring of 6 (as lattice.h documents)
-      if (c.v.k == 0 && c.dist <= std::sqrt(2.0) + 1e-9) out.nearest.push_back(c.v);
-    } else if (c.dist <= nearest_r) {
-      out.nearest.push_back(c.v);
-    }
+    // the closest shell; the hexagonal prism's is its 2 vertical neighbours (layer height
+    // 2R_s/√3 ≈ 1.155 R_s, closer than the in-layer √2 R_s)
+    if (c.dist <= nearest_r) out.nearest.push_back(c.v);
     if (std::abs(c.v.i) <= 1 && std::abs(c.v.j) <= 1 && std::abs(c.v.k) <= 1) {
       out.index27.push_back(c.v);
     }
@@ -272,6 +269,20 @@ std::vector<VertexIndex> Lattice::Neighbours(const VertexIndex& v, Neighbourhood
   out.reserve(offs.size());
   for (const VertexIndex& d : offs) out.push_back({v.i + d.i, v.j + d.j, v.k + d.k});
   return out;
+}
+
+bool Lattice::NeighbourhoodSpansSpace(Neighbourhood n) const {
+  // three linearly independent offsets among the neighbours (their Gram determinant ≠ 0)
+  const std::vector<VertexIndex> offsets = Neighbours(VertexIndex{}, n);
+  for (size_t a = 0; a < offsets.size(); ++a)
+    for (size_t b = a + 1; b < offsets.size(); ++b)
+      for (size_t c = b + 1; c < offsets.size(); ++c) {
+        const Vec3 x = Position(offsets[a]) - Position(VertexIndex{});
+        const Vec3 y = Position(offsets[b]) - Position(VertexIndex{});
+        const Vec3 z = Position(offsets[c]) - Position(VertexIndex{});
+        if (std::abs(Dot(x, Cross(y, z))) > 1e-9 * Norm(x) * Norm(y) * Norm(z)) return true;
+      }
+  return false;
 }
 
 int Lattice::NeighbourCount(Neighbourhood n) const {

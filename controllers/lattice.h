@@ -13,7 +13,8 @@ namespace swarm3d::controllers {
 
 enum class GridKind { kTruncatedOctahedron, kCube, kHexagonalPrism, kRhombicDodecahedron };
 /// Which vertices count as neighbours: Voronoi face-adjacent cells (TO 14, cube 6, HP 8, RD 12),
-/// only the closest shell (TO 8, cube 6, HP 6, RD 12), or the 26-cell index neighbourhood.
+/// only the closest shell (TO 8, cube 6, HP 2: the vertical pair, RD 12), or the 26-cell index
+/// neighbourhood.
 enum class Neighbourhood { kFace, kNearest, kIndex27 };
 /// The thesis's V ∩ M (vertices inside the region), or every vertex whose cell meets the region.
 enum class VertexSet { kInside, kCovering };
@@ -64,6 +65,9 @@ class Lattice {
   double RequiredCommRatio() const;
   /// Number of neighbours of an interior vertex.
   int NeighbourCount(Neighbourhood n) const;
+  /// Whether moves to neighbours can reach every vertex (three independent offsets): false only
+  /// for the hexagonal prism's nearest shell, its vertical pair.
+  bool NeighbourhoodSpansSpace(Neighbourhood n) const;
 
  private:
   GridKind kind_;

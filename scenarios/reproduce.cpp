@@ -242,9 +242,11 @@ std::vector<Experiment> Experiments() {
   {
     Experiment x = SearchExperiment("comm_range", "Grid search against the communication range (ch. 3)",
                                     "A larger R_c shortens the search, up to a point (R_c/3, R_c, 3R_c).");
-    x.rows = {{"R_c/3 = 10 m", "search_comm_range.yaml", {"comms.range=10"}, kNaN, "slowest", kNaN, ""},
-              {"R_c = 30 m", "search_comm_range.yaml", {"comms.range=30"}, kNaN, "", kNaN, ""},
-              {"3R_c = 90 m", "search_comm_range.yaml", {"comms.range=90"}, kNaN, "fastest, gain levels off", kNaN, ""}};
+    // the file's own R_c (60 m) and the two variants it documents; 20 m is just above the
+    // 17.9 m the TO grid's neighbours need, so the consensus can still converge (10 m cannot)
+    x.rows = {{"R_c/3 = 20 m", "search_comm_range.yaml", {"comms.range=20"}, kNaN, "slowest", kNaN, ""},
+              {"R_c = 60 m", "search_comm_range.yaml", {"comms.range=60"}, kNaN, "", kNaN, ""},
+              {"3R_c = 180 m", "search_comm_range.yaml", {"comms.range=180"}, kNaN, "fastest, gain levels off", kNaN, ""}};
     x.remark = [](const std::vector<RowResult>& rows) { return RankingRemark(rows); };
     e.push_back(x);
   }

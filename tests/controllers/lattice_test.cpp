@@ -84,12 +84,22 @@ TEST(LatticeTest, EveryPointIsWithinSensingRangeOfItsNearestVertex) {
 
 TEST(LatticeTest, InteriorNeighbourCounts) {
   const int face[] = {14, 6, 8, 12};
-  const int nearest[] = {8, 6, 6, 12};
+  const int nearest[] = {8, 6, 2, 12};  // HP: the vertical pair at 1.155 R_s
   for (size_t g = 0; g < 4; ++g) {
     const Lattice lattice(kAllGrids[g], 1.0);
     EXPECT_EQ(lattice.NeighbourCount(Neighbourhood::kFace), face[g]) << GridName(kAllGrids[g]);
     EXPECT_EQ(lattice.NeighbourCount(Neighbourhood::kNearest), nearest[g]);
     EXPECT_EQ(lattice.NeighbourCount(Neighbourhood::kIndex27), 26);
+    // every neighbourhood reaches every vertex, but the hexagonal prism's vertical pair
+    EXPECT_TRUE(lattice.NeighbourhoodSpansSpace(Neighbourhood::kFace));
+    EXPECT_TRUE(lattice.NeighbourhoodSpansSpace(Neighbourhood::kIndex27));
+    EXPECT_EQ(lattice.NeighbourhoodSpansSpace(Neighbourhood::kNearest),
+              kAllGrids[g] != GridKind::kHexagonalPrism);
+    // the nearest shell is the closest: no other neighbour is nearer
+    const auto shell = lattice.Neighbours(VertexIndex{}, Neighbourhood::kNearest);
+    const double closest =
+        Distance(lattice.Position(shell.front()), lattice.Position(VertexIndex{}));
+    EXPECT_NEAR(closest, lattice.VertexSpacing(), 1e-9) << GridName(kAllGrids[g]);
     const VertexIndex v{2, -1, 4};
     const auto ns = lattice.Neighbours(v, Neighbourhood::kFace);
     EXPECT_EQ(std::set<VertexIndex>(ns.begin(), ns.end()).size(), ns.size());

@@ -197,6 +197,23 @@ TEST(LoaderErrors, UnknownKeySuggestsTheClosest) {
                 }());
 }
 
+TEST(LoaderErrors, ANeighbourhoodThatCannotLeaveAColumnIsRefused) {
+  // the hexagonal prism's nearest shell is its vertical pair: coverage and search refuse it
+  for (const char* algorithm : {"coverage", "grid_search"}) {
+    const std::string error =
+        ErrorOf(std::string("algorithm:\n  name: ") + algorithm +
+                "\n  grid: hexagonal_prism\n  neighbourhood: nearest\n");
+    EXPECT_NE(error.find("scenarios/x.yaml:4: algorithm.neighbourhood: the hexagonal_prism "
+                         "grid's nearest neighbours are only the vertex above"),
+              std::string::npos)
+        << algorithm << ": " << error;
+    EXPECT_EQ(ErrorOf(std::string("algorithm:\n  name: ") + algorithm +
+                      "\n  grid: truncated_octahedron\n  neighbourhood: nearest\n"),
+              "")
+        << algorithm;
+  }
+}
+
 TEST(LoaderErrors, WrongTypes) {
   EXPECT_EQ(ErrorOf("seed: abc"), "scenarios/x.yaml:1: seed: expected a whole number (got abc)");
   EXPECT_EQ(ErrorOf("dt: \"0.1\""), "scenarios/x.yaml:1: dt: expected a number (got \"0.1\")");
