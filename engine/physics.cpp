@@ -18,15 +18,18 @@ class LinearMotionWorld final : public btDiscreteDynamicsWorld {
       : btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config),
         linear_only_(linear_only) {}
 
+  void addRigidBody(btRigidBody* body) override {
+    Admit(body);
+    btDiscreteDynamicsWorld::addRigidBody(body);
+  }
   void addRigidBody(btRigidBody* body, int group, int mask) override {
-    // a body that needs CCD, has a motion state, is kinematic or may sleep sends the whole world
-    // down Bullet's general passes
-    if (body->getCcdMotionThreshold() > 0 || body->getMotionState() != nullptr ||
-        body->isKinematicObject() ||
-        (!body->isStaticObject() && body->getActivationState() != DISABLE_DEACTIVATION)) {
-      linear_only_ = false;
-    }
+    Admit(body);
     btDiscreteDynamicsWorld::addRigidBody(body, group, mask);
+  }
+  // with gravity, bodies accelerate: Bullet's passes apply it
+  void setGravity(const btVector3& gravity) override {
+    if (gravity != btVector3(0, 0, 0)) linear_only_ = false;
+    btDiscreteDynamicsWorld::setGravity(gravity);
   }
 
  protected:
@@ -80,6 +83,18 @@ class LinearMotionWorld final : public btDiscreteDynamicsWorld {
   }
 
  private:
+  // a moving body that may rotate, is damped, needs CCD, has a motion state, is kinematic or
+  // may sleep sends the whole world down Bullet's general passes
+  void Admit(const btRigidBody* body) {
+    if (body->isStaticObject()) return;
+    if (body->getAngularFactor() != btVector3(0, 0, 0) || body->getLinearDamping() != 0 ||
+        body->getAngularDamping() != 0 || body->getCcdMotionThreshold() > 0 ||
+        body->getMotionState() != nullptr || body->isKinematicObject() ||
+        body->getActivationState() != DISABLE_DEACTIVATION) {
+      linear_only_ = false;
+    }
+  }
+
   bool linear_only_;
 };
 

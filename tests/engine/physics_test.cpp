@@ -124,6 +124,25 @@ TEST(Physics, ContactsAndWallsEndWhereBulletsStockWorldDoes) {
   EXPECT_GT(touching, 250) << "the crowd should be in contact on most steps";
 }
 
+TEST(Physics, BodiesThatMayRotateTakeTheStockPasses) {
+  // one body with an angular factor: the world steps Bullet's own passes for every body, so a
+  // spinning body keeps its spin as in the stock world
+  for (bool tuned : {true, false}) {
+    Physics physics(tuned);
+    btSphereShape sphere(0.3f);
+    btVector3 inertia(0, 0, 0);
+    sphere.calculateLocalInertia(1.5f, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(1.5f, nullptr, &sphere, inertia);
+    btRigidBody body(info);
+    body.setActivationState(DISABLE_DEACTIVATION);
+    body.setAngularVelocity(btVector3(0, 0, 2));
+    physics.world().addRigidBody(&body);
+    for (int k = 0; k < 50; ++k) physics.Step(kDtS);
+    EXPECT_NEAR(body.getWorldTransform().getRotation().getAngle(), 1.0, 1e-3) << tuned;
+    physics.world().removeRigidBody(&body);
+  }
+}
+
 TEST(Physics, BodiesThatNeedCcdTakeTheStockPasses) {
   // fast small bodies with a CCD threshold: swept-sphere CCD must still stop them at the walls
   Crowd tuned(true, 50, 12.0, 60.0, 0.15), stock(false, 50, 12.0, 60.0, 0.15);
