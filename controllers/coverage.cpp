@@ -88,13 +88,15 @@ SpreadMeasures CoverageAlgorithm::Measure(const engine::Snapshot& snapshot,
   std::map<uint64_t, int> holders;
   for (const VertexIndex& v : targets) holders[VertexKey(v)] = 0;
   // a vehicle holds the target vertex whose flying goal (the vertex, or the point off the wall
-  // nearest it when it lies beyond a wall) is nearest, if within the on-vertex tolerance
-  // (or on one of its first stations, where several vehicles share it)
+  // nearest it when it lies beyond a wall) is nearest, if within the on-vertex tolerance or on
+  // one of the stations where several vehicles share it (up to the cube's corners, √3 spacings
+  // out, as long as that stays nearer this vertex than any other)
   const Guidance guidance(run_.world.profile, params_.guidance, run_.world.avoidance,
                           run_.world.dt_s);
-  const double on_vertex_m =
-      std::max(kOnVertexFraction * snapshot.sensing_range_m,
-               guidance.StationSpacing() + params_.guidance.arrival_tolerance_m);
+  const double on_vertex_m = std::max(
+      kOnVertexFraction * snapshot.sensing_range_m,
+      std::min(std::sqrt(3.0) * guidance.StationSpacing() + params_.guidance.arrival_tolerance_m,
+               0.5 * lattice.VertexSpacing()));
   const double clearance_m = run_.world.profile.radius_m + kCoverageWallClearance_m;
   for (size_t i = 0; i < n; ++i) {
     if (!snapshot.vehicles[i].alive) continue;
@@ -160,6 +162,11 @@ void CoverageAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Age
   if (consensus_rounds_ < 0 && last_.live > 0 && last_.spreading == last_.live) {
     consensus_rounds_ = static_cast<int64_t>(snapshot.round);
   }
+  // the run's first nine tenths: the end game is what comes after
+  if (consensus_rounds_ >= 0 && rounds_to_90pct_ < 0 && last_.vertices > 0 &&
+      10 * last_.occupied >= 9 * last_.vertices) {
+    rounds_to_90pct_ = static_cast<int64_t>(snapshot.round);
+  }
   if (!full_ && Full(last_)) {
     full_ = true;
     rounds_to_full_ = snapshot.round;
@@ -191,6 +198,8 @@ Summary CoverageAlgorithm::Summarize() const {
                {"spreading_steps", full_ && consensus_rounds_ >= 0
                                        ? static_cast<int64_t>(rounds_to_full_) - consensus_rounds_
                                        : int64_t{-1}},
+               {"spreading_steps_to_90pct",
+                rounds_to_90pct_ >= 0 ? rounds_to_90pct_ - consensus_rounds_ : int64_t{-1}},
                {"shared_vehicles", static_cast<int64_t>(last_.shared)},
                {"grid", std::string(GridName(params_.grid))},
                {"set", std::string(SetName(params_.set))},

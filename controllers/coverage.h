@@ -73,6 +73,9 @@ struct SpreadClaim {
 enum class SpreadStage : uint8_t { kConsensus, kRelocate, kSpread };
 
 /// What a coverage or shape agent broadcasts each round.
+/// No anchor yet: the agent still agrees on the grid by consensus.
+inline constexpr uint32_t kNoAnchor = 0xffffffffu;
+
 struct SpreadMessage : MessagePayload {
   SpreadStage stage = SpreadStage::kConsensus;
   Vec3 seed_m;             ///< grid seed q_i (eq. cons1), after this round's update
@@ -88,6 +91,8 @@ struct SpreadMessage : MessagePayload {
   int32_t station = kNoStation;        ///< its station about base_m (controllers/stations.h)
   bool guest = false;                  ///< gradient rule: on its vertex, but not its holder
   uint16_t vacancy_hops = kNoVacancy;  ///< gradient rule: hops from its vertex to a vacancy
+  /// spreading: the id of the agent whose grid (seed_m, yaw, pitch) it uses, the lowest it knows
+  uint32_t anchor = kNoAnchor;
 };
 
 /// One vehicle's coverage/shape controller: consensus, (relocation), spreading.
@@ -116,6 +121,10 @@ class SpreadAgent : public Agent {
   /// What every message says of its sender: stage, grid seed and frame, vertex, position.
   void DescribeSelf(const Observation& o, SpreadMessage& out) const;
   void EnterSpreading(const Observation& o);
+  /// Spreading: adopts the grid of the lowest-id anchor a spreading sender names.
+  void FollowAnchor(const Observation& o);
+  /// targets_ from the current grid.
+  void ComputeTargets();
   /// The point of the region (off its walls) nearest a vertex position: the flying goal.
   Vec3 Reachable(const Vec3& p) const;
   /// Whether a claim made from vertex position q would have reached this agent (directly, or
@@ -160,7 +169,9 @@ class SpreadAgent : public Agent {
   int32_t station_ = kNoStation;
   Vec3 station_base_m_;         ///< the point station_ is about
   Vec3 goal_m_;                 ///< the station about base_m_ it flies to
-  std::set<uint64_t> targets_;  ///< VertexKeys of the target set, fixed once spreading
+  std::set<uint64_t> targets_;  ///< VertexKeys of the target set of the current grid
+  /// spreading: whose grid it uses (itself when it starts spreading, then the lowest id heard)
+  uint32_t anchor_ = kNoAnchor;
   bool has_claim_ = false;
   SpreadClaim claim_;
   bool holder_ = false;  ///< gradient rule: holds its target vertex (else a guest there)
@@ -240,6 +251,7 @@ class CoverageAlgorithm : public Algorithm {
   uint64_t rounds_to_full_ = 0;
   double seconds_to_full_ = -1.0;
   int64_t consensus_rounds_ = -1;
+  int64_t rounds_to_90pct_ = -1;  ///< first round after consensus with 90 % of the targets held
   SpreadMeasures last_;
   std::vector<double> intruder_detect_s_;
   std::vector<double> intruder_entry_s_;  ///< when each intruder came inside, −1 until then

@@ -41,6 +41,7 @@ void SpreadAgent::Reset(const AgentContext& context) {
   holder_ = false;
   demoted_rounds_ = 0;
   all_direct_ = false;
+  anchor_ = kNoAnchor;
   heard_.clear();
   known_claims_.clear();
   hearers_.clear();
@@ -53,6 +54,7 @@ void SpreadAgent::DescribeSelf(const Observation& o, SpreadMessage& out) const {
   out.pitch_rad = pitch_rad_;
   out.vertex = VertexKey(vertex_);
   out.previous_m = o.self.pose.position_m;
+  out.anchor = anchor_;
 }
 
 Lattice SpreadAgent::CurrentLattice() const {
@@ -148,7 +150,9 @@ void SpreadAgent::EnterSpreading(const Observation& o) {
     }
   }
   all_direct_ = widest_m <= context_.comm_range_m - params_.comm_margin_m;
+  anchor_ = context_.id.value;
   const std::vector<VertexIndex> targets = targets_fn_(lattice, context_.region);
+  targets_.clear();
   for (const VertexIndex& v : targets) targets_.insert(VertexKey(v));
   if (!params_.agree_orientation || targets.empty()) {
     stage_ = SpreadStage::kSpread;
@@ -165,6 +169,39 @@ void SpreadAgent::EnterSpreading(const Observation& o) {
   }
   base_m_ = Reachable(lattice.Position(vertex_));
   stage_ = SpreadStage::kRelocate;
+}
+
+void SpreadAgent::ComputeTargets() {
+  targets_.clear();
+  for (const VertexIndex& v : targets_fn_(CurrentLattice(), context_.region)) {
+    targets_.insert(VertexKey(v));
+  }
+}
+
+void SpreadAgent::FollowAnchor(const Observation& o) {
+  // The averaging of eq. cons1 only converges: agents that passed the agreement test still hold
+  // grids up to the tolerance apart, and a vertex that near a wall can be in one agent's V̂ and
+  // not in its neighbour's. Their target sets then never agree, and the coverage can stall one
+  // vertex short. So a spreading agent takes the grid of the lowest id it hears of (min-id
+  // flooding): within the network's diameter in rounds every agent holds one grid, bit for bit,
+  // and no vertex moves by more than the agreement spread.
+  const SpreadMessage* lowest = nullptr;
+  for (const Message& m : o.inbox) {
+    const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
+    if (p == nullptr || p->stage == SpreadStage::kConsensus || p->anchor >= anchor_) continue;
+    if (lowest == nullptr || p->anchor < lowest->anchor) lowest = p;
+  }
+  if (lowest == nullptr) return;
+  const Vec3 at_m = CurrentLattice().Position(vertex_);
+  anchor_ = lowest->anchor;
+  seed_m_ = lowest->seed_m;
+  yaw_rad_ = lowest->yaw_rad;
+  pitch_rad_ = lowest->pitch_rad;
+  const VertexIndex was = vertex_;
+  vertex_ = CurrentLattice().Nearest(at_m);
+  // (two groups that agreed apart and meet later: the claim named a vertex of the old grid)
+  if (!(vertex_ == was)) has_claim_ = false;
+  ComputeTargets();
 }
 
 Vec3 SpreadAgent::Reachable(const Vec3& p) const {
@@ -189,11 +226,13 @@ void SpreadAgent::TakeStation(const Observation& o, SpreadMessage& out) {
   const bool can_hover = context_.profile.v_min_m_s <= 0.0;
   if (!others.empty()) {
     station_ = AssignStation(context_.id.value, station_, others);
-  } else if (station_ == kNoStation) {
-    // nobody said they hold this point (while the grids still move, nobody can): the first
-    // station no vehicle the proximity sensor sees is on
-    station_ = FreeStation(o, base_m_, spacing_m, can_hover, allowed,
-                           guidance_.avoidance().SafetyDistance());
+  } else if (station_ != 0) {
+    // nobody said they hold this point (while the grids still move, nobody can; or the others
+    // have left): the first station no vehicle the proximity sensor sees is on, so a vehicle
+    // left alone moves in to the vertex itself (never out, so nothing passing makes it hop)
+    const int32_t free = FreeStation(o, base_m_, spacing_m, can_hover, allowed,
+                                     guidance_.avoidance().SafetyDistance());
+    if (station_ == kNoStation || free < station_) station_ = free;
   }
   station_base_m_ = base_m_;
   goal_m_ = StationPoint(base_m_, station_, spacing_m, can_hover, allowed);
@@ -339,6 +378,7 @@ uint16_t SpreadAgent::VacancyHops(const Lattice& lattice, const std::set<uint64_
 
 void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   if (stage_ == SpreadStage::kRelocate) stage_ = SpreadStage::kSpread;
+  FollowAnchor(o);
   const Lattice lattice = CurrentLattice();
   const uint64_t now = o.round;
 

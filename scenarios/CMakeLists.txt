@@ -26,6 +26,7 @@ add_library(swarm3d_scenarios STATIC
   tune.cpp
   cmd_tune.cpp
   reproduce.cpp
+  reproduce_cases.cpp
   trial_codec.cpp
   trial_farm.cpp
   ranks.cpp

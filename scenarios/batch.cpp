@@ -131,7 +131,7 @@ bool NumericValue(const controllers::SummaryValue& value, double& out) {
 bool IsNeverSentinel(const std::string& key, double value) {
   // times to an event, and the thesis-step counts up to one (−1: it never happened)
   const bool time_to = key.rfind("rounds_to_", 0) == 0 || key.rfind("seconds_to_", 0) == 0 ||
-                       key.rfind("time_to_", 0) == 0 || key == "spreading_steps" ||
+                       key.rfind("time_to_", 0) == 0 || key.rfind("spreading_steps", 0) == 0 ||
                        key == "search_steps" || key == "consensus_rounds";
   return time_to && value < 0.0;
 }

@@ -20,343 +20,18 @@
 #include "scenarios/output.h"
 #include "scenarios/output_dir.h"
 #include "scenarios/plot.h"
+#include "scenarios/reproduce_cases.h"
 #include "scenarios/runner.h"
 
 namespace swarm3d::scenarios {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// one line of a thesis table: a scenario file with overrides, and what the thesis reports for it
-struct Row {
-  std::string label;
-  std::string file;
-  std::vector<std::string> sets;
-  double thesis = kNaN;     ///< the thesis's figure for this case (steps), NaN when it has none
-  std::string thesis_text;  ///< how the thesis states it, when not a number
-  double x = kNaN;          ///< plot abscissa (vehicles, targets)
-  std::string series;       ///< plot series (e.g. "3 vehicles")
-};
-
-struct RowResult {
-  Row row;
-  VariantSummary summary;
-  Stats rounds, seconds, extra;
-};
-
-struct Experiment {
-  std::string id;
-  std::string title;
-  std::string claim;  ///< what the thesis says, one paragraph
-  std::string rounds_key, seconds_key;
-  std::string rounds_header = "rounds";  ///< what the rounds column counts (thesis-step columns)
-  std::string extra_key, extra_header;  ///< one more metric column (may be empty)
-  std::vector<Row> rows;
-  std::function<std::string(const std::vector<RowResult>&)> remark;
-  std::string plot;  ///< "" | "vs_vehicles" | "vs_targets"
-};
-
-// numbers for tables: whole numbers from 100 up, three significant digits below
-std::string Fmt(double x, int digits = 3) {
-  if (std::isnan(x)) return "n/a";
-  char buf[64];
-  if (std::fabs(x) >= 100.0 && digits <= 3) {
-    std::snprintf(buf, sizeof buf, "%.0f", x);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  }
-  return buf;
-}
-
-std::string MeanSd(const Stats& s) {
-  if (s.n == 0) return "n/a";
-  return Fmt(s.mean) + " ± " + Fmt(s.sd, 2);
-}
-
-Stats StatsOf(const VariantSummary& v, const std::string& key) {
-  for (const MetricStats& m : v.metrics) {
-    if (m.metric == key) return m.stats;
-  }
-  return {};
-}
-
-// labels ordered by mean of the chosen statistic (cases without data last)
-std::string Ranking(const std::vector<RowResult>& rows, Stats RowResult::*which) {
-  std::vector<const RowResult*> order;
-  for (const auto& r : rows) order.push_back(&r);
-  std::stable_sort(order.begin(), order.end(), [which](const RowResult* a, const RowResult* b) {
-    const Stats& sa = a->*which;
-    const Stats& sb = b->*which;
-    if ((sa.n == 0) != (sb.n == 0)) return sa.n != 0;
-    return sa.mean < sb.mean;
-  });
-  std::string text;
-  for (const RowResult* r : order) text += (text.empty() ? "" : " < ") + r->row.label;
-  return text;
-}
-
-std::string ThesisRanking(const std::vector<RowResult>& rows) {
-  std::vector<const RowResult*> order;
-  for (const auto& r : rows) {
-    if (!std::isnan(r.row.thesis)) order.push_back(&r);
-  }
-  std::stable_sort(order.begin(), order.end(),
-                   [](const RowResult* a, const RowResult* b) { return a->row.thesis < b->row.thesis; });
-  std::string text;
-  for (const RowResult* r : order) text += (text.empty() ? "" : " < ") + r->row.label;
-  return text;
-}
-
-// the sentence every ranked table ends with: thesis order, ours by rounds, ours by seconds
-std::string RankingRemark(const std::vector<RowResult>& rows) {
-  const std::string thesis = ThesisRanking(rows);
-  const std::string by_rounds = Ranking(rows, &RowResult::rounds);
-  const std::string by_seconds = Ranking(rows, &RowResult::seconds);
-  std::string text;
-  if (!thesis.empty()) text += "Thesis order (fewest steps first): " + thesis + ". ";
-  text += "Ours by steps: " + by_rounds + "; by simulated seconds: " + by_seconds + ". ";
-  if (!thesis.empty()) {
-    text += by_rounds == thesis ? "The order by steps matches the thesis. "
-                                : "The order by steps differs from the thesis. ";
-  }
-  if (by_rounds != by_seconds) {
-    text += "Ranking by seconds differs from ranking by steps: a step is one move of every "
-            "vehicle, and moves differ in length (a long jump is one round but many seconds). ";
-  }
-  return text;
-}
-
-std::string RatioRemark(const std::vector<RowResult>& rows) {
-  std::string text;
-  for (const auto& r : rows) {
-    if (std::isnan(r.row.thesis) || r.rounds.n == 0) continue;
-    text += r.row.label + " " + Fmt(r.rounds.mean / r.row.thesis, 2) + "×; ";
-  }
-  if (text.empty()) return "";
-  return "Our mean steps relative to the thesis's: " + text +
-         "both count moves of every sensor after the common grid is built (our consensus rounds "
-         "and, for coverage, the one round a first claim waits for its answer are not moves the "
-         "thesis counts: a claim is flown in the round after it is made, and the next claim is "
-         "made in that same round). A ratio far from 1 is then a difference in behaviour: it "
-         "comes from choices the thesis leaves open (the spreading rule, the neighbourhood, "
-         "detection along the path, step-length parameters, region size; DESIGN.md), and the "
-         "thesis gives its figures without a spread. ";
-}
-
-// a search experiment: rounds and seconds to the agents' stop, one more column (default: was
-// every stop correct)
-Experiment SearchExperiment(std::string id, std::string title, std::string claim,
-                            std::string extra_key = "stop_correct",
-                            std::string extra_header = "stop correct") {
-  Experiment x;
-  x.id = std::move(id);
-  x.title = std::move(title);
-  x.claim = std::move(claim);
-  // the thesis stops a search when every target has been seen by some sensor (the union), and
-  // counts the steps of the search itself, after the common grid
-  x.rounds_key = "search_steps";
-  x.rounds_header = "search steps (rounds after consensus to the last first sighting)";
-  x.seconds_key = "seconds_to_find_all";
-  x.extra_key = std::move(extra_key);
-  x.extra_header = std::move(extra_header);
-  return x;
-}
-
-std::vector<Experiment> Experiments() {
-  std::vector<Experiment> e;
-  {
-    Experiment x;
-    x.id = "coverage";
-    x.title = "Complete sensing coverage on four grids (ch. 2, Table comp1)";
-    x.claim = "100 sensors; vertices / steps to full coverage: truncated octahedron 100 / 17, cube "
-              "172 / 28, hexagonal prism 140 / 23, rhombic dodecahedron 142 / 22.";
-    x.rounds_key = "spreading_steps";
-    x.rounds_header = "spreading steps (rounds after consensus to full coverage)";
-    x.seconds_key = "seconds_to_full";
-    x.extra_key = "occupancy";
-    x.extra_header = "final occupancy";
-    // the thesis's steps, as the coverage plots mark them
-    const auto steps = [](controllers::GridKind grid) {
-      return static_cast<double>(controllers::ThesisCoverageSteps(grid));
-    };
-    using controllers::GridKind;
-    x.rows = {{"truncated octahedron", "coverage_truncated_octahedron.yaml", {},
-               steps(GridKind::kTruncatedOctahedron), "", kNaN, ""},
-              {"cube", "coverage_cube.yaml", {}, steps(GridKind::kCube), "", kNaN, ""},
-              {"hexagonal prism", "coverage_hexagonal_prism.yaml", {},
-               steps(GridKind::kHexagonalPrism), "", kNaN, ""},
-              {"rhombic dodecahedron", "coverage_rhombic_dodecahedron.yaml", {},
-               steps(GridKind::kRhombicDodecahedron), "", kNaN, ""}};
-    x.remark = [](const std::vector<RowResult>& rows) { return RatioRemark(rows) + RankingRemark(rows); };
-    e.push_back(x);
-  }
-  {
-    Experiment x = SearchExperiment("grid_search", "Grid search: truncated octahedral vs cubic grid (ch. 3)",
-                                    "Search on the truncated octahedral grid takes about 28 % less time than on the cubic grid.");
-    x.rows = {{"truncated octahedron", "search_truncated_octahedron.yaml", {}, kNaN, "about 28 % shorter", kNaN, ""},
-              {"cube", "search_cube.yaml", {}, kNaN, "baseline", kNaN, ""}};
-    x.remark = [](const std::vector<RowResult>& rows) {
-      const RowResult& to = rows[0];
-      const RowResult& cube = rows[1];
-      if (to.rounds.n == 0 || cube.rounds.n == 0) return std::string("Not enough finished trials to compare. ");
-      return "Truncated octahedral search is " + Fmt(100.0 * (1.0 - to.rounds.mean / cube.rounds.mean), 3) +
-             " % shorter than cubic in search steps and " + Fmt(100.0 * (1.0 - to.seconds.mean / cube.seconds.mean), 3) +
-             " % in seconds (negative: longer; thesis: about 28 % shorter). A TO step is longer than a "
-             "cube step, so seconds favour TO less than steps do. The advantage depends on the "
-             "neighbourhood rule (DESIGN.md: between about 20 % and 40 %) and the spread over trials "
-             "is large; the scenarios name the rule they use. ";
-    };
-    e.push_back(x);
-  }
-  {
-    Experiment x = SearchExperiment("sensors", "Grid search time against the number of vehicles (ch. 3)",
-                                    "More sensors find the targets faster, with diminishing returns (1, 2, 8, 14 sensors).");
-    for (int n : {1, 2, 8, 14}) {
-      x.rows.push_back({std::to_string(n) + " vehicles", "search_truncated_octahedron.yaml",
-                        {"vehicles.count=" + std::to_string(n)}, kNaN, "falls with n", double(n), "grid search"});
-    }
-    x.remark = [](const std::vector<RowResult>& rows) {
-      bool falling = true;
-      for (size_t i = 1; i < rows.size(); ++i) {
-        if (rows[i].rounds.n == 0 || rows[i - 1].rounds.n == 0 || rows[i].rounds.mean >= rows[i - 1].rounds.mean) falling = false;
-      }
-      return std::string(falling ? "Search time falls with every added group of vehicles. "
-                                 : "Search time does not fall monotonically over these cases. ") +
-             "Steps saved per vehicle group added: 1→2 saves " + Fmt(rows[0].rounds.mean - rows[1].rounds.mean) +
-             ", 8→14 saves " + Fmt(rows[2].rounds.mean - rows[3].rounds.mean) + " steps. ";
-    };
-    x.plot = "vs_vehicles";
-    e.push_back(x);
-  }
-  {
-    Experiment x = SearchExperiment("failure", "Grid search with a failing vehicle (ch. 3)",
-                                    "With one of six sensors failing mid-search, the others still find all three targets.",
-                                    "targets_found", "targets found");
-    x.rows = {{"6 vehicles, 1 fails", "search_failure.yaml", {}, kNaN, "all targets found", kNaN, ""}};
-    x.remark = [](const std::vector<RowResult>& rows) {
-      return "All targets found in " + std::to_string(rows[0].summary.successes) + " of " +
-             std::to_string(rows[0].summary.trials) + " trials. ";
-    };
-    e.push_back(x);
-  }
-  {
-    Experiment x = SearchExperiment("comm_range", "Grid search against the communication range (ch. 3)",
-                                    "A larger R_c shortens the search, up to a point (R_c/3, R_c, 3R_c).");
-    // the file's own R_c (60 m) and the two variants it documents; 20 m is just above the
-    // 17.9 m the TO grid's neighbours need, so the consensus can still converge (10 m cannot)
-    x.rows = {{"R_c/3 = 20 m", "search_comm_range.yaml", {"comms.range=20"}, kNaN, "slowest", kNaN, ""},
-              {"R_c = 60 m", "search_comm_range.yaml", {"comms.range=60"}, kNaN, "", kNaN, ""},
-              {"3R_c = 180 m", "search_comm_range.yaml", {"comms.range=180"}, kNaN, "fastest, gain levels off", kNaN, ""}};
-    x.remark = [](const std::vector<RowResult>& rows) { return RankingRemark(rows); };
-    e.push_back(x);
-  }
-  {
-    Experiment x = SearchExperiment("levy_methods", "Search methods on sparse static targets (ch. 4 table)",
-                                    "Mean search time, sparse targets: Lévy 1300, grid Lévy 87, grid normal 125, neighbouring 300 steps.",
-                                    "path_length_to_stop_m", "path to stop (m)");
-    x.rows = {{"Lévy", "levy_compare_levy.yaml", {}, 1300, "", kNaN, ""},
-              {"grid Lévy", "levy_compare_grid_levy.yaml", {}, 87, "", kNaN, ""},
-              {"grid normal", "levy_compare_grid_normal.yaml", {}, 125, "", kNaN, ""},
-              {"neighbouring", "levy_compare_neighbouring.yaml", {}, 300, "", kNaN, ""}};
-    x.remark = [](const std::vector<RowResult>& rows) { return RatioRemark(rows) + RankingRemark(rows); };
-    e.push_back(x);
-  }
-  const std::pair<const char*, const char*> kMethods[] = {
-      {"grid_levy", "grid Lévy"}, {"levy", "Lévy"}, {"grid_normal", "grid normal"},
-      {"neighbouring", "neighbouring"}};
-  // per vehicle count (or target count), is grid Lévy the fastest of the four methods?
-  auto clustered_remark = [](const std::vector<RowResult>& rows) {
-    std::map<double, std::vector<const RowResult*>> by_x;
-    for (const auto& r : rows) by_x[r.row.x].push_back(&r);
-    int wins = 0;
-    std::string text;
-    for (const auto& [x, group] : by_x) {
-      const RowResult* best = nullptr;
-      for (const RowResult* r : group) {
-        if (r->rounds.n > 0 && (best == nullptr || r->rounds.mean < best->rounds.mean)) best = r;
-      }
-      if (best == nullptr) continue;
-      if (best->row.series == "grid Lévy") ++wins;
-      text += Fmt(x) + ": " + best->row.series + "; ";
-    }
-    return "Fastest method by steps at each point — " + text + "grid Lévy fastest at " +
-           std::to_string(wins) + " of " + std::to_string(by_x.size()) +
-           " points (the thesis: grid Lévy fastest at every point). ";
-  };
-  {
-    Experiment x = SearchExperiment("clustered_vehicles", "Four methods on 4 clustered targets with 3, 5 and 7 vehicles (ch. 4, Fig. comp10)",
-                                    "Grid-based Lévy flight finds four clustered targets faster than the other three "
-                                    "methods with 3, 5 and 7 sensors (10 trials each; figures only, no table).");
-    for (const auto& [method, label] : kMethods) {
-      for (int n : {3, 5, 7}) {
-        x.rows.push_back({std::string(label) + ", " + std::to_string(n) + " vehicles", "levy_clustered.yaml",
-                          {"algorithm.method=" + std::string(method), "vehicles.count=" + std::to_string(n),
-                           "targets.static.count=4"},
-                          kNaN, std::string(method) == "grid_levy" ? "fastest" : "", double(n), label});
-      }
-    }
-    x.remark = clustered_remark;
-    x.plot = "vs_vehicles";
-    e.push_back(x);
-  }
-  {
-    Experiment x = SearchExperiment("clustered_targets", "Four methods on 4, 6 and 8 clustered targets with 3 vehicles (ch. 4, Fig. comp11)",
-                                    "With three sensors, grid-based Lévy flight finds 4, 6 and 8 clustered targets in the "
-                                    "least time of the four methods.");
-    for (const auto& [method, label] : kMethods) {
-      for (int t : {4, 6, 8}) {
-        x.rows.push_back({std::string(label) + ", " + std::to_string(t) + " targets", "levy_clustered.yaml",
-                          {"algorithm.method=" + std::string(method), "vehicles.count=3",
-                           "targets.static.count=" + std::to_string(t)},
-                          kNaN, std::string(method) == "grid_levy" ? "fastest" : "", double(t), label});
-      }
-    }
-    x.remark = clustered_remark;
-    x.plot = "vs_targets";
-    e.push_back(x);
-  }
-  {
-    Experiment x = SearchExperiment("moving", "Moving targets: grid Lévy vs Lévy (ch. 5)",
-                                    "Two sensors find two moving targets (27 steps in the run shown); grid Lévy beats Lévy.");
-    x.rows = {{"grid Lévy", "moving_targets.yaml", {"algorithm.method=grid_levy"}, 27, "", kNaN, ""},
-              {"Lévy", "moving_targets.yaml", {"algorithm.method=levy"}, kNaN, "slower", kNaN, ""},
-              {"grid Lévy, 2 of 4 fail", "moving_failure.yaml", {}, kNaN, "still finds both", kNaN, ""}};
-    x.remark = [](const std::vector<RowResult>& rows) {
-      const bool grid_wins = rows[0].rounds.n > 0 && rows[1].rounds.n > 0 && rows[0].rounds.mean < rows[1].rounds.mean;
-      const bool grid_wins_s = rows[0].seconds.n > 0 && rows[1].seconds.n > 0 && rows[0].seconds.mean < rows[1].seconds.mean;
-      return std::string("Grid Lévy ") + (grid_wins ? "beats" : "does not beat") + " Lévy by steps and " +
-             (grid_wins_s ? "beats" : "does not beat") + " it by seconds. " + RatioRemark({rows[0]});
-    };
-    e.push_back(x);
-  }
-  {
-    Experiment x;
-    x.id = "formation";
-    x.title = "3D formation building of nonholonomic vehicles (ch. 6)";
-    x.claim = "Formations of 6 (edge, random), 4 (regular tetrahedron) and 5 (3D) robots converge, "
-              "named and anonymous; the errors go to 0 and the headings agree.";
-    x.rounds_key = "";
-    x.seconds_key = "time_to_converge_s";
-    x.extra_key = "max_error_m";
-    x.extra_header = "final max error (m)";
-    x.rows = {{"edge, 6", "formation_edge_6.yaml", {}, kNaN, "converges", kNaN, ""},
-              {"random, 6", "formation_random_6.yaml", {}, kNaN, "converges", kNaN, ""},
-              {"tetrahedron, 4", "formation_tetrahedron_4.yaml", {}, kNaN, "converges", kNaN, ""},
-              {"3D, 5", "formation_3d_5.yaml", {}, kNaN, "converges", kNaN, ""},
-              {"anonymous, 6", "formation_anonymous_6.yaml", {}, kNaN, "converges", kNaN, ""},
-              {"anonymous, 5", "formation_anonymous_5.yaml", {}, kNaN, "converges", kNaN, ""}};
-    x.remark = [](const std::vector<RowResult>& rows) {
-      std::string text;
-      for (const auto& r : rows) {
-        text += r.row.label + ": converged in " + std::to_string(r.summary.successes) + "/" +
-                std::to_string(r.summary.trials) + "; ";
-      }
-      return "Converged trials — " + text;
-    };
-    e.push_back(x);
-  }
-  return e;
-}
+using reproduce::Experiment;
+using reproduce::Fmt;
+using reproduce::MeanCi;
+using reproduce::Row;
+using reproduce::RowResult;
+using reproduce::StatsOf;
 
 std::string PlotHeader(const std::filesystem::path& png, const std::string& title) {
   return "set terminal pngcairo size 900,560 enhanced font 'DejaVu Sans,11'\n"
@@ -452,7 +127,7 @@ std::string GridTable(const std::string& dir) {
 
 std::vector<std::pair<std::string, std::string>> ReproduceExperiments() {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& x : Experiments()) out.emplace_back(x.id, x.title);
+  for (const auto& x : reproduce::Experiments()) out.emplace_back(x.id, x.title);
   return out;
 }
 
@@ -467,12 +142,17 @@ std::string RunReproduce(const ReproduceSpec& spec) {
   std::string md = "# swarm3d: the thesis's experiments, reproduced\n\n";
   md += "Generated by `swarm3d reproduce --trials " + std::to_string(spec.trials) + "` (swarm3d " +
         SWARM3D_VERSION + "). Each case ran " + std::to_string(spec.trials) +
-        " seeded trials (trial t uses the scenario's seed with trial index t), so the same command "
-        "gives the same numbers. *Rounds* are the thesis's *steps* (one move of every vehicle, "
-        "then one exchange of messages); *seconds* are simulated seconds, as our vehicles fly "
-        "each move under their speed and turn-rate limits. Means are ± one standard deviation, "
-        "over the trials that reached the event (a trial that never did is counted in the "
-        "success column, not in the mean).\n\n";
+        " seeded trials, the two-grid search comparison " + std::to_string(2 * spec.trials) +
+        " (trial t uses the scenario's seed with trial index t), so the same command gives the "
+        "same numbers. The *steps* columns count what the thesis's steps count: rounds in which "
+        "every vehicle moves once and then exchanges messages, after the common grid is agreed "
+        "(coverage: `spreading_steps`, from the end of consensus to full coverage; search: "
+        "`search_steps`, from the end of consensus to the round the last target was first seen "
+        "by any vehicle). *Seconds* are simulated seconds, as our vehicles fly each move under "
+        "their speed and turn-rate limits, physical and avoiding each other. Every figure is the "
+        "mean with its 95 % confidence interval (Student t) in brackets, over the trials that "
+        "reached the event (a trial that never did is counted in the success column, not in the "
+        "mean); differences use Welch's interval, percentages the delta method's.\n\n";
   if (!gnuplot) md += "_gnuplot is not installed, so this report has no plots (apt-get install gnuplot-nox)._\n\n";
 
   JsonWriter json;
@@ -483,7 +163,7 @@ std::string RunReproduce(const ReproduceSpec& spec) {
   json.Value(static_cast<int64_t>(spec.trials));
   json.Key("experiments");
   json.BeginObject();
-  for (const Experiment& x : Experiments()) {
+  for (const Experiment& x : reproduce::Experiments()) {
     if (!spec.only.empty() && std::find(spec.only.begin(), spec.only.end(), x.id) == spec.only.end()) continue;
     if (spec.progress) spec.progress("reproduce: " + x.title);
     std::vector<RowResult> results;
@@ -492,7 +172,7 @@ std::string RunReproduce(const ReproduceSpec& spec) {
       batch.path = spec.scenario_dir + "/" + row.file;
       batch.sets = row.sets;
       batch.variants = {Variant{}};
-      batch.trials = spec.trials;
+      batch.trials = spec.trials * x.trials_scale;
       batch.jobs = spec.jobs;
       const BatchResult br = RunBatch(batch);
       RowResult r;
@@ -519,8 +199,8 @@ std::string RunReproduce(const ReproduceSpec& spec) {
       for (const auto& s : r.row.sets) file += " `--set " + s + "`";
       const std::string thesis = !std::isnan(r.row.thesis) ? Fmt(r.row.thesis) + " steps" : r.row.thesis_text;
       md += "| " + r.row.label + " | " + file + " | " + thesis + " | " +
-            (x.rounds_key.empty() ? std::string("—") : MeanSd(r.rounds)) + " | " + MeanSd(r.seconds) +
-            " | " + MeanSd(r.extra) + " | " + std::to_string(r.summary.successes) + "/" +
+            (x.rounds_key.empty() ? std::string("—") : MeanCi(r.rounds)) + " | " + MeanCi(r.seconds) +
+            " | " + MeanCi(r.extra) + " | " + std::to_string(r.summary.successes) + "/" +
             std::to_string(r.summary.trials) + " | " + std::to_string(r.summary.trials) + " |\n";
       json.BeginObject();
       json.Key("case");
@@ -537,6 +217,12 @@ std::string RunReproduce(const ReproduceSpec& spec) {
         json.Value(st->mean);
         json.Key("sd");
         json.Value(st->sd);
+        json.Key("ci95_low");
+        json.Value(st->ci95_low);
+        json.Key("ci95_high");
+        json.Value(st->ci95_high);
+        json.Key("median");
+        json.Value(st->median);
         json.EndObject();
       }
       json.Key("successes");
@@ -568,7 +254,8 @@ int CmdReproduce(int argc, char** argv) {
   static const char* kUsage =
       "usage: swarm3d reproduce [--trials N] [--jobs J] [--out DIR] [--only ID[,ID...]]\n"
       "                         [--scenarios DIR] [--format table|json] [--quiet]\n"
-      "Runs the thesis's experiments (N seeded trials per case, default 20) and writes\n"
+      "Runs the thesis's experiments (N seeded trials per case, default 50; 2N for the two-grid\n"
+      "search comparison) and writes\n"
       "DIR/REPORT.md (default out/reproduce/) with each thesis table beside ours, results.json,\n"
       "and plots/*.png when gnuplot is installed. Experiment ids:\n";
   ReproduceSpec spec;

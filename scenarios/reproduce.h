@@ -12,7 +12,7 @@ namespace swarm3d::scenarios {
 struct ReproduceSpec {
   std::string scenario_dir;  ///< where the thesis scenarios live (the source tree's scenarios/)
   std::string out_dir = "out/reproduce";
-  uint64_t trials = 20;
+  uint64_t trials = 50;  ///< per case (Experiment::trials_scale times more for some)
   unsigned jobs = 1;
   std::vector<std::string> only;  ///< experiment ids to run (empty = all)
   std::function<void(const std::string& line)> progress;

@@ -110,6 +110,8 @@ endif()
 
 # batch, tune and their statistics
 swarm3d_add_test(scenarios_stats_test SOURCES scenarios/stats_test.cpp LIBS swarm3d::scenarios)
+swarm3d_add_test(scenarios_reproduce_cases_test SOURCES scenarios/reproduce_cases_test.cpp
+  LIBS swarm3d::scenarios)
 swarm3d_add_test(scenarios_batch_test SOURCES scenarios/batch_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(scenarios_tune_test SOURCES scenarios/tune_test.cpp LIBS swarm3d::scenarios)
 swarm3d_add_test(shape_formation_test SOURCES controllers/shape_formation_test.cpp LIBS swarm3d::coverage)

@@ -2,6 +2,7 @@
 // thesis step), the vacancy-gradient rule with as many vehicles as vertices, and message loss.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -97,6 +98,37 @@ RuleFigures Trials(SpreadRule rule, int trials, int max_rounds, double loss = 0.
   std::printf("rule %d loss %.2f: %d of %d full, mean spreading steps %.1f, %d conflicts\n",
               static_cast<int>(rule), loss, f.full, f.trials, f.mean_steps, f.conflicts);
   return f;
+}
+
+TEST(SpreadRulesTest, SpreadingAgentsEndOnOneGridBitForBit) {
+  // consensus ends within the agreement tolerance, not exactly; once spreading, the lowest id's
+  // grid floods the network, so every agent's V̂ is the same set
+  SpreadParams params;
+  Harness h(params, RegionTargets(VertexSet::kInside), 60, kSpreadRegion, 10.0, 40.0, 7);
+  double spread_at_start_m = -1.0;
+  int after = 0;
+  for (int r = 0; r < 200 && after < 20; ++r) {
+    h.Round();
+    const bool any = std::any_of(h.agents.begin(), h.agents.end(), [](const auto& a) {
+      return a->stage() == SpreadStage::kSpread;
+    });
+    if (any && spread_at_start_m < 0.0) {
+      spread_at_start_m = 0.0;
+      for (const auto& a : h.agents) {
+        spread_at_start_m =
+            std::max(spread_at_start_m, Distance(a->seed_m(), h.agents[0]->seed_m()));
+      }
+    }
+    if (h.AllSpreading()) ++after;
+  }
+  ASSERT_EQ(after, 20);
+  EXPECT_GT(spread_at_start_m, 0.0);  // the consensus alone leaves them apart
+  EXPECT_LE(spread_at_start_m, params.agreement_tolerance_m * 4.0);
+  for (const auto& a : h.agents) {
+    EXPECT_EQ(a->seed_m().x, h.agents[0]->seed_m().x);
+    EXPECT_EQ(a->seed_m().y, h.agents[0]->seed_m().y);
+    EXPECT_EQ(a->seed_m().z, h.agents[0]->seed_m().z);
+  }
 }
 
 TEST(SpreadRulesTest, GradientRuleFillsWithAsManyVehiclesAsVertices) {

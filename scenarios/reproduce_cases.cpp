@@ -1,0 +1,615 @@
+#include "scenarios/reproduce_cases.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "controllers/coverage.h"
+#include "controllers/lattice.h"
+
+namespace swarm3d::scenarios::reproduce {
+namespace {
+
+// the normal quantile for the delta method's interval of a ratio
+constexpr double kZ975 = 1.959964;
+
+bool Known(const Stats& s) { return s.n > 0; }
+bool Inside(const Stats& s, double x) { return s.n >= 2 && x >= s.ci95_low && x <= s.ci95_high; }
+bool Overlap(const Stats& a, const Stats& b) {
+  return a.ci95_low <= b.ci95_high && b.ci95_low <= a.ci95_high;
+}
+
+std::string Percent(const Interval& d) {
+  return Fmt(d.mean) + " % [" + Fmt(d.low) + ", " + Fmt(d.high) + "]";
+}
+
+std::string Successes(const RowResult& r) {
+  return std::to_string(r.summary.successes) + "/" + std::to_string(r.summary.trials);
+}
+
+// labels ordered by the mean of the chosen statistic (cases without data last)
+std::vector<const RowResult*> Order(const std::vector<RowResult>& rows, Stats RowResult::*which) {
+  std::vector<const RowResult*> order;
+  for (const auto& r : rows) order.push_back(&r);
+  std::stable_sort(order.begin(), order.end(), [which](const RowResult* a, const RowResult* b) {
+    const Stats& sa = a->*which;
+    const Stats& sb = b->*which;
+    if ((sa.n == 0) != (sb.n == 0)) return sa.n != 0;
+    return sa.mean < sb.mean;
+  });
+  return order;
+}
+
+std::string Join(const std::vector<const RowResult*>& order) {
+  std::string text;
+  for (const RowResult* r : order) text += (text.empty() ? "" : " < ") + r->row.label;
+  return text;
+}
+
+std::string ThesisOrder(const std::vector<RowResult>& rows) {
+  std::vector<const RowResult*> order;
+  for (const auto& r : rows) {
+    if (!std::isnan(r.row.thesis)) order.push_back(&r);
+  }
+  std::stable_sort(order.begin(), order.end(), [](const RowResult* a, const RowResult* b) {
+    return a->row.thesis < b->row.thesis;
+  });
+  return Join(order);
+}
+
+// our order by steps beside the thesis's, and which neighbours in ours the trials do not tell
+// apart (overlapping intervals)
+std::string OrderRemark(const std::vector<RowResult>& rows) {
+  const std::vector<const RowResult*> ours = Order(rows, &RowResult::rounds);
+  const std::string thesis = ThesisOrder(rows);
+  std::string text = "By mean steps ours are " + Join(ours);
+  if (!thesis.empty()) {
+    text += Join(ours) == thesis ? ", the thesis's order. " : "; the thesis has " + thesis + ". ";
+  } else {
+    text += ". ";
+  }
+  std::string ties;
+  for (size_t i = 1; i < ours.size(); ++i) {
+    if (Known(ours[i]->rounds) && Known(ours[i - 1]->rounds) &&
+        Overlap(ours[i]->rounds, ours[i - 1]->rounds)) {
+      ties += (ties.empty() ? "" : ", ") + ours[i - 1]->row.label + " / " + ours[i]->row.label;
+    }
+  }
+  if (!ties.empty()) text += "Neighbours in that order whose intervals overlap: " + ties + ". ";
+  return text;
+}
+
+// each case's mean steps against the thesis's figure, and whether that figure is inside our
+// interval
+std::string VersusThesis(const std::vector<RowResult>& rows) {
+  std::string text;
+  int with = 0, inside = 0;
+  for (const auto& r : rows) {
+    if (std::isnan(r.row.thesis) || !Known(r.rounds)) continue;
+    ++with;
+    inside += Inside(r.rounds, r.row.thesis);
+    text += (text.empty() ? "" : "; ") + r.row.label + " " + Fmt(r.rounds.mean / r.row.thesis, 2) +
+            "× the thesis's " + Fmt(r.row.thesis);
+  }
+  if (with == 0) return "";
+  return "Mean steps against the thesis's: " + text + ". The thesis's figure is inside our 95 % " +
+         "interval for " + std::to_string(inside) + " of " + std::to_string(with) + " cases. ";
+}
+
+// coverage, one spreading rule: against the thesis, the order, where the steps go (the end game),
+// and the grids' vertex ratios against Table comp1's
+std::string CoverageRemark(const std::vector<RowResult>& rows, bool gradient) {
+  std::vector<RowResult> grids;  // the four grids of Table comp1 (other rows: variants)
+  for (const auto& r : rows) {
+    if (!std::isnan(r.row.thesis)) grids.push_back(r);
+  }
+  std::string text = VersusThesis(grids) + OrderRemark(grids);
+  // the end game: steps to 90 % of the vertices held against steps to all of them
+  std::string end_game;
+  for (const auto& r : grids) {
+    const Stats to90 = StatsOf(r.summary, "spreading_steps_to_90pct");
+    if (!Known(to90) || !Known(r.rounds) || r.rounds.mean <= 0.0) continue;
+    end_game += (end_game.empty() ? "" : "; ") + r.row.label + " " + Fmt(to90.mean) + " of " +
+                Fmt(r.rounds.mean) + " (" + Fmt(100.0 * (1.0 - to90.mean / r.rounds.mean), 2) +
+                " %)";
+  }
+  if (!end_game.empty()) {
+    text +=
+        "Steps until 90 % of the vertices are held, of all steps to full coverage (share "
+        "spent on the last tenth): " +
+        end_game + ". ";
+  }
+  if (!grids.empty()) {
+    const Stats& first = grids.front().rounds;
+    if (Known(first) && first.n >= 2 && first.median < first.mean * 0.85) {
+      text += "The " + grids.front().row.label + "'s steps are skewed (median " +
+              Fmt(first.median) + ", longest " + Fmt(first.max) +
+              "), so a few slow trials move its mean. ";
+    }
+  }
+  // the vertex counts the runs saw, as ratios to TO (Table comp1: 1.72, 1.40, 1.42)
+  const Stats to_vertices = grids.empty() ? Stats{} : StatsOf(grids.front().summary, "vertices");
+  if (Known(to_vertices) && to_vertices.mean > 0.0) {
+    std::string ratios;
+    for (size_t i = 1; i < grids.size(); ++i) {
+      const Stats v = StatsOf(grids[i].summary, "vertices");
+      if (!Known(v)) continue;
+      ratios +=
+          (ratios.empty() ? "" : ", ") + grids[i].row.label + " " + Fmt(v.mean / to_vertices.mean);
+    }
+    text += "The runs' grids had " + Fmt(to_vertices.mean) +
+            " TO vertices on average; ratios to "
+            "TO: " +
+            ratios +
+            " (Table comp1: cube 1.72, hexagonal prism 1.40, rhombic "
+            "dodecahedron 1.42). ";
+  }
+  if (gradient) {
+    const Stats& to = grids.empty() ? Stats{} : grids.front().rounds;
+    if (Known(to)) {
+      text += std::string("The issue's goal for TO, a mean between 12 and 24 steps, is ") +
+              (to.mean >= 12.0 && to.mean <= 24.0 ? "met" : "missed") + ". ";
+    }
+    for (const auto& r : rows) {
+      if (!std::isnan(r.row.thesis)) continue;
+      text +=
+          r.row.label + ": full in " + Successes(r) + " trials, " + MeanCi(r.rounds) + " steps. ";
+    }
+    text +=
+        "This rule steers guests down hop counts to the nearest vacancy; the thesis's "
+        "random law (previous table) only finds vacancies by a random walk. ";
+  } else {
+    text +=
+        "The thesis's law picks a neighbour vertex at random: the last vacancies are found "
+        "by a random walk, which is what the end-game share measures. ";
+  }
+  return text;
+}
+
+// a search experiment, with the file's own way of stopping: the union of first sightings
+Experiment SearchExperiment(std::string id, std::string title, std::string claim,
+                            std::string extra_key = "stop_correct",
+                            std::string extra_header = "stop correct") {
+  Experiment x;
+  x.id = std::move(id);
+  x.title = std::move(title);
+  x.claim = std::move(claim);
+  // the thesis stops a search when every target has been seen by some sensor (the union), and
+  // counts the steps of the search itself, after the common grid
+  x.rounds_key = "search_steps";
+  x.rounds_header = "search steps (rounds after consensus to the last first sighting)";
+  x.seconds_key = "seconds_to_find_all";
+  x.extra_key = std::move(extra_key);
+  x.extra_header = std::move(extra_header);
+  return x;
+}
+
+Experiment CoverageExperiment(bool gradient) {
+  Experiment x;
+  x.id = gradient ? "coverage_gradient" : "coverage";
+  x.title = gradient ? "Complete sensing coverage, vacancy-gradient rule (ch. 2 settings, our rule)"
+                     : "Complete sensing coverage on four grids (ch. 2, Table comp1)";
+  x.claim =
+      "100 sensors; vertices / steps to full coverage: truncated octahedron 100 / 17, cube "
+      "172 / 28, hexagonal prism 140 / 23, rhombic dodecahedron 142 / 22.";
+  if (gradient) {
+    x.claim +=
+        " (The thesis's law is random; this table runs the same scenarios with "
+        "`algorithm.rule: gradient`, and the truncated octahedron under 30 % message "
+        "loss.)";
+  }
+  x.rounds_key = "spreading_steps";
+  x.rounds_header = "spreading steps (rounds after consensus to full coverage)";
+  x.seconds_key = "seconds_to_full";
+  x.extra_key = "occupancy";
+  x.extra_header = "final occupancy";
+  using controllers::GridKind;
+  const auto steps = [](GridKind grid) {
+    return static_cast<double>(controllers::ThesisCoverageSteps(grid));
+  };
+  const std::vector<std::string> rule =
+      gradient ? std::vector<std::string>{"algorithm.rule=gradient"} : std::vector<std::string>{};
+  x.rows = {{"truncated octahedron", "coverage_truncated_octahedron.yaml", rule,
+             steps(GridKind::kTruncatedOctahedron), "", kNaN, ""},
+            {"cube", "coverage_cube.yaml", rule, steps(GridKind::kCube), "", kNaN, ""},
+            {"hexagonal prism", "coverage_hexagonal_prism.yaml", rule,
+             steps(GridKind::kHexagonalPrism), "", kNaN, ""},
+            {"rhombic dodecahedron", "coverage_rhombic_dodecahedron.yaml", rule,
+             steps(GridKind::kRhombicDodecahedron), "", kNaN, ""}};
+  if (gradient) {
+    x.rows.push_back({"truncated octahedron, 30 % loss",
+                      "coverage_truncated_octahedron.yaml",
+                      {"algorithm.rule=gradient", "comms.loss=0.3"},
+                      kNaN,
+                      "—",
+                      kNaN,
+                      ""});
+  }
+  x.remark = [gradient](const std::vector<RowResult>& rows) {
+    return CoverageRemark(rows, gradient);
+  };
+  return x;
+}
+
+Experiment GridSearchExperiment() {
+  Experiment x = SearchExperiment(
+      "grid_search", "Grid search: truncated octahedral vs cubic grid (ch. 3)",
+      "Search on the truncated octahedral grid takes about 28 % less time than on the cubic grid.");
+  x.trials_scale = 2;  // a difference of ~25 % needs about 100 trials to show with a narrow CI
+  x.rows = {{"truncated octahedron",
+             "search_truncated_octahedron.yaml",
+             {},
+             kNaN,
+             "about 28 % shorter",
+             kNaN,
+             ""},
+            {"cube", "search_cube.yaml", {}, kNaN, "baseline", kNaN, ""}};
+  x.remark = [](const std::vector<RowResult>& rows) {
+    const RowResult& to = rows[0];
+    const RowResult& cube = rows[1];
+    const Interval steps = PercentShorter(to.rounds, cube.rounds);
+    const Interval seconds = PercentShorter(to.seconds, cube.seconds);
+    if (!steps.ok) return std::string("Not enough finished trials to compare. ");
+    std::string text = "TO's search after consensus is " + Percent(steps) +
+                       " shorter than the cube's in steps (" + std::to_string(to.rounds.n) +
+                       " and " + std::to_string(cube.rounds.n) + " trials; thesis: about 28 %). ";
+    text += steps.low > 0.0 ? "The interval excludes 0. " : "The interval includes 0. ";
+    text += steps.low <= 28.0 && 28.0 <= steps.high
+                ? "The thesis's 28 % is inside it. "
+                : (steps.high < 28.0 ? "Ours is a smaller advantage than the thesis's 28 %. "
+                                     : "Ours is a larger advantage than the thesis's 28 %. ");
+    if (seconds.ok) {
+      text += "In simulated seconds TO is " + Percent(seconds) + " shorter";
+      if (Known(to.rounds) && Known(cube.rounds) && to.rounds.mean > 0 && cube.rounds.mean > 0) {
+        text += ": a TO step takes " + Fmt(to.seconds.mean / to.rounds.mean) + " s, a cube step " +
+                Fmt(cube.seconds.mean / cube.rounds.mean) +
+                " s (TO's neighbours are farther apart)";
+      }
+      text += ". ";
+    }
+    const Stats tc = StatsOf(to.summary, "consensus_rounds");
+    const Stats cc = StatsOf(cube.summary, "consensus_rounds");
+    if (Known(tc) && Known(cc)) {
+      text += "The grid consensus before the search took " + Fmt(tc.mean) + " rounds on TO and " +
+              Fmt(cc.mean) + " on the cube; the thesis counts neither. ";
+    }
+    return text;
+  };
+  return x;
+}
+
+Experiment SensorsExperiment() {
+  Experiment x = SearchExperiment(
+      "sensors", "Grid search time against the number of vehicles (ch. 3)",
+      "More sensors find the targets faster, with diminishing returns (1, 2, 8, 14 sensors).");
+  for (int n : {1, 2, 8, 14}) {
+    x.rows.push_back({std::to_string(n) + " vehicles",
+                      "search_truncated_octahedron.yaml",
+                      {"vehicles.count=" + std::to_string(n)},
+                      kNaN,
+                      "falls with n",
+                      double(n),
+                      "grid search"});
+  }
+  x.remark = [](const std::vector<RowResult>& rows) {
+    std::string falls, ties;
+    for (size_t i = 1; i < rows.size(); ++i) {
+      const Stats& a = rows[i - 1].rounds;
+      const Stats& b = rows[i].rounds;
+      if (!Known(a) || !Known(b)) continue;
+      if (b.mean >= a.mean) falls += (falls.empty() ? "" : ", ") + rows[i].row.label;
+      if (Overlap(a, b))
+        ties += (ties.empty() ? "" : ", ") + rows[i - 1].row.label + " / " + rows[i].row.label;
+    }
+    std::string text = falls.empty() ? "Mean search steps fall with every added group of vehicles. "
+                                     : "Mean search steps do not fall at: " + falls + ". ";
+    if (!ties.empty()) text += "Intervals overlap for " + ties + ". ";
+    if (rows.size() == 4 && Known(rows[0].rounds) && Known(rows[1].rounds) &&
+        Known(rows[2].rounds) && Known(rows[3].rounds)) {
+      text += "The second vehicle saves " + Fmt(rows[0].rounds.mean - rows[1].rounds.mean) +
+              " steps; each of the last six saves " +
+              Fmt((rows[2].rounds.mean - rows[3].rounds.mean) / 6.0) +
+              " (the thesis's diminishing returns). ";
+    }
+    return text;
+  };
+  x.plot = "vs_vehicles";
+  return x;
+}
+
+Experiment FailureExperiment() {
+  Experiment x = SearchExperiment(
+      "failure", "Grid search with a failing vehicle (ch. 3)",
+      "With one of six sensors failing mid-search, the others still find all three targets.",
+      "targets_found", "targets found");
+  x.rows = {
+      {"6 vehicles, 1 fails", "search_failure.yaml", {}, kNaN, "all targets found", kNaN, ""}};
+  x.remark = [](const std::vector<RowResult>& rows) {
+    const RowResult& r = rows[0];
+    return "All three targets were found in " + Successes(r) + " trials, in " + MeanCi(r.rounds) +
+           " search steps (range " + Fmt(r.rounds.min) + "–" + Fmt(r.rounds.max) + "). ";
+  };
+  return x;
+}
+
+Experiment CommRangeExperiment() {
+  Experiment x =
+      SearchExperiment("comm_range", "Grid search against the communication range (ch. 3)",
+                       "A larger R_c shortens the search, up to a point (R_c/3, R_c, 3R_c).");
+  // the file's own R_c (60 m) and the two variants it documents; 20 m is just above the
+  // 17.9 m the TO grid's neighbours need, so the consensus can still converge (10 m cannot)
+  x.rows = {
+      {"R_c/3 = 20 m", "search_comm_range.yaml", {"comms.range=20"}, kNaN, "slowest", kNaN, ""},
+      {"R_c = 60 m", "search_comm_range.yaml", {"comms.range=60"}, kNaN, "", kNaN, ""},
+      {"3R_c = 180 m",
+       "search_comm_range.yaml",
+       {"comms.range=180"},
+       kNaN,
+       "fastest, gain levels off",
+       kNaN,
+       ""}};
+  x.remark = [](const std::vector<RowResult>& rows) {
+    std::string text;
+    for (size_t i = 1; i < rows.size(); ++i) {
+      const Interval d = Difference(rows[i - 1].rounds, rows[i].rounds);
+      if (!d.ok) continue;
+      text += "From " + rows[i - 1].row.label + " to " + rows[i].row.label + " the search saves " +
+              Fmt(d.mean) + " steps [" + Fmt(d.low) + ", " + Fmt(d.high) + "]" +
+              (d.low > 0.0 ? "" : ", not told apart from none") + ". ";
+    }
+    const Stats c20 = StatsOf(rows[0].summary, "consensus_rounds");
+    const Stats c180 = StatsOf(rows.back().summary, "consensus_rounds");
+    if (Known(c20) && Known(c180)) {
+      text += "The consensus took " + Fmt(c20.mean) + " rounds at 20 m and " + Fmt(c180.mean) +
+              " at 180 m (not in the steps). ";
+    }
+    return text;
+  };
+  return x;
+}
+
+Experiment LevyMethodsExperiment() {
+  Experiment x = SearchExperiment(
+      "levy_methods", "Search methods on sparse static targets (ch. 4 table)",
+      "Mean search time, sparse targets: Lévy 1300, grid Lévy 87, grid normal 125, neighbouring "
+      "300 steps.",
+      "path_length_to_stop_m", "path to stop (m)");
+  x.rows = {{"Lévy", "levy_compare_levy.yaml", {}, 1300, "", kNaN, ""},
+            {"grid Lévy", "levy_compare_grid_levy.yaml", {}, 87, "", kNaN, ""},
+            {"grid normal", "levy_compare_grid_normal.yaml", {}, 125, "", kNaN, ""},
+            {"neighbouring", "levy_compare_neighbouring.yaml", {}, 300, "", kNaN, ""}};
+  x.remark = [](const std::vector<RowResult>& rows) {
+    std::string text = VersusThesis(rows) + OrderRemark(rows);
+    std::string per_step;
+    for (const auto& r : rows) {
+      if (!Known(r.extra) || !Known(r.rounds) || r.rounds.mean <= 0.0) continue;
+      per_step += (per_step.empty() ? "" : ", ") + r.row.label + " " +
+                  Fmt(r.extra.mean / (r.rounds.mean + StatsOf(r.summary, "consensus_rounds").mean));
+    }
+    if (!per_step.empty()) {
+      text += "Metres flown per round, consensus included (path to stop over rounds): " + per_step +
+              ". A continuous Lévy step is one flight of a drawn length, so its steps and "
+              "the grid methods' neighbour moves are different units; the thesis's 1300 suggests "
+              "short unit-scale flights. ";
+    }
+    return text;
+  };
+  return x;
+}
+
+// per vehicle count (or target count), the fastest of the four methods and its margin
+std::string ClusteredRemark(const std::vector<RowResult>& rows) {
+  std::map<double, std::vector<const RowResult*>> by_x;
+  for (const auto& r : rows) by_x[r.row.x].push_back(&r);
+  int wins = 0, clear = 0;
+  std::string text;
+  for (const auto& [x, group] : by_x) {
+    std::vector<const RowResult*> ranked;
+    for (const RowResult* r : group) {
+      if (Known(r->rounds)) ranked.push_back(r);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [](const RowResult* a, const RowResult* b) {
+      return a->rounds.mean < b->rounds.mean;
+    });
+    if (ranked.empty()) continue;
+    const RowResult* best = ranked[0];
+    const bool apart = ranked.size() < 2 || !Overlap(ranked[0]->rounds, ranked[1]->rounds);
+    if (best->row.series == "grid Lévy") {
+      ++wins;
+      clear += apart;
+    }
+    text += Fmt(x) + ": " + best->row.series + " " + Fmt(best->rounds.mean) +
+            (ranked.size() > 1 ? " against " + ranked[1]->row.series + " " +
+                                     Fmt(ranked[1]->rounds.mean) + (apart ? "" : " (overlapping)")
+                               : "") +
+            "; ";
+  }
+  return "Fastest method by mean search steps at each point — " + text +
+         "grid Lévy is fastest at " + std::to_string(wins) + " of " + std::to_string(by_x.size()) +
+         " points, " + std::to_string(clear) +
+         " of them with intervals apart from the runner-up's (the thesis: "
+         "grid Lévy fastest at every point, 10 trials each). ";
+}
+
+Experiment ClusteredExperiment(bool by_vehicles) {
+  const std::pair<const char*, const char*> kMethods[] = {{"grid_levy", "grid Lévy"},
+                                                          {"levy", "Lévy"},
+                                                          {"grid_normal", "grid normal"},
+                                                          {"neighbouring", "neighbouring"}};
+  Experiment x =
+      by_vehicles
+          ? SearchExperiment("clustered_vehicles",
+                             "Four methods on 4 clustered targets with 3, 5 and 7 vehicles (ch. 4, "
+                             "Fig. comp10)",
+                             "Grid-based Lévy flight finds four clustered targets faster than the "
+                             "other three methods with 3, 5 and 7 sensors (10 trials each; figures "
+                             "only, no table).")
+          : SearchExperiment("clustered_targets",
+                             "Four methods on 4, 6 and 8 clustered targets with 3 vehicles (ch. 4, "
+                             "Fig. comp11)",
+                             "With three sensors, grid-based Lévy flight finds 4, 6 and 8 "
+                             "clustered targets in the least time of the four methods.");
+  for (const auto& [method, label] : kMethods) {
+    for (int k : by_vehicles ? std::vector<int>{3, 5, 7} : std::vector<int>{4, 6, 8}) {
+      const int vehicles = by_vehicles ? k : 3;
+      const int targets = by_vehicles ? 4 : k;
+      x.rows.push_back(
+          {std::string(label) + ", " + std::to_string(k) + (by_vehicles ? " vehicles" : " targets"),
+           "levy_clustered.yaml",
+           {"algorithm.method=" + std::string(method), "vehicles.count=" + std::to_string(vehicles),
+            "targets.static.count=" + std::to_string(targets)},
+           kNaN,
+           std::string(method) == "grid_levy" ? "fastest" : "",
+           double(k),
+           label});
+    }
+  }
+  x.remark = ClusteredRemark;
+  x.plot = by_vehicles ? "vs_vehicles" : "vs_targets";
+  return x;
+}
+
+Experiment MovingExperiment() {
+  Experiment x = SearchExperiment(
+      "moving", "Moving targets: grid Lévy vs Lévy (ch. 5)",
+      "Two sensors find two moving targets (27 steps in the run shown); grid Lévy beats Lévy.");
+  x.rows = {
+      {"grid Lévy", "moving_targets.yaml", {"algorithm.method=grid_levy"}, 27, "", kNaN, ""},
+      {"Lévy", "moving_targets.yaml", {"algorithm.method=levy"}, kNaN, "slower", kNaN, ""},
+      {"grid Lévy, 2 of 4 fail", "moving_failure.yaml", {}, kNaN, "still finds both", kNaN, ""}};
+  x.remark = [](const std::vector<RowResult>& rows) {
+    std::string text;
+    const Interval d = Difference(rows[1].rounds, rows[0].rounds);
+    if (d.ok) {
+      text += "Grid Lévy takes " + Fmt(d.mean) + " steps [" + Fmt(d.low) + ", " + Fmt(d.high) +
+              "] fewer than Lévy" +
+              (d.low > 0.0 ? " (the interval excludes 0: grid Lévy is faster). "
+                           : (d.high < 0.0 ? " (negative: Lévy is faster). "
+                                           : " (the interval includes 0: not told apart). "));
+    }
+    const Interval ds = Difference(rows[1].seconds, rows[0].seconds);
+    if (ds.ok) {
+      text += "In simulated seconds it saves " + Fmt(ds.mean) + " s [" + Fmt(ds.low) + ", " +
+              Fmt(ds.high) + "]. ";
+    }
+    if (Known(rows[0].rounds)) {
+      text += "The thesis's one shown run took 27 steps; ours spread over " +
+              Fmt(rows[0].rounds.min) + "–" + Fmt(rows[0].rounds.max) + " (median " +
+              Fmt(rows[0].rounds.median) + "). ";
+    }
+    text += "With 2 of 4 vehicles failing both targets were found in " + Successes(rows[2]) +
+            " trials. ";
+    return text;
+  };
+  return x;
+}
+
+Experiment FormationExperiment() {
+  Experiment x;
+  x.id = "formation";
+  x.title = "3D formation building of nonholonomic vehicles (ch. 6)";
+  x.claim =
+      "Formations of 6 (edge, random), 4 (regular tetrahedron) and 5 (3D) robots converge, "
+      "named and anonymous; the errors go to 0 and the headings agree.";
+  x.rounds_key = "";
+  x.seconds_key = "time_to_converge_s";
+  x.extra_key = "max_error_m";
+  x.extra_header = "final max error (m)";
+  x.rows = {{"edge, 6", "formation_edge_6.yaml", {}, kNaN, "converges", kNaN, ""},
+            {"random, 6", "formation_random_6.yaml", {}, kNaN, "converges", kNaN, ""},
+            {"tetrahedron, 4", "formation_tetrahedron_4.yaml", {}, kNaN, "converges", kNaN, ""},
+            {"3D, 5", "formation_3d_5.yaml", {}, kNaN, "converges", kNaN, ""},
+            {"anonymous, 6", "formation_anonymous_6.yaml", {}, kNaN, "converges", kNaN, ""},
+            {"anonymous, 5", "formation_anonymous_5.yaml", {}, kNaN, "converges", kNaN, ""}};
+  x.remark = [](const std::vector<RowResult>& rows) {
+    std::string text;
+    const RowResult* slowest = nullptr;
+    double worst_error = 0.0;
+    for (const auto& r : rows) {
+      text += (text.empty() ? "" : "; ") + r.row.label + " " + Successes(r);
+      if (Known(r.seconds) && (slowest == nullptr || r.seconds.mean > slowest->seconds.mean)) {
+        slowest = &r;
+      }
+      if (Known(r.extra)) worst_error = std::max(worst_error, r.extra.max);
+    }
+    text = "Converged trials: " + text + ". ";
+    if (slowest != nullptr) {
+      text += "The slowest to converge is " + slowest->row.label + " (" + MeanCi(slowest->seconds) +
+              " s). ";
+    }
+    text += "The largest final error in any trial is " + Fmt(worst_error) + " m. ";
+    return text;
+  };
+  return x;
+}
+
+}  // namespace
+
+std::string Fmt(double x, int digits) {
+  if (std::isnan(x)) return "n/a";
+  char buf[64];
+  if (std::fabs(x) >= 100.0 && digits <= 3) {
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  }
+  return buf;
+}
+
+std::string MeanCi(const Stats& s) {
+  if (s.n == 0) return "n/a";
+  if (s.n < 2) return Fmt(s.mean);
+  return Fmt(s.mean) + " [" + Fmt(s.ci95_low) + ", " + Fmt(s.ci95_high) + "]";
+}
+
+Stats StatsOf(const VariantSummary& v, const std::string& key) {
+  for (const MetricStats& m : v.metrics) {
+    if (m.metric == key) return m.stats;
+  }
+  return {};
+}
+
+Interval Difference(const Stats& a, const Stats& b) {
+  Interval d;
+  if (a.n < 2 || b.n < 2) return d;
+  const double va = a.sd * a.sd / static_cast<double>(a.n);
+  const double vb = b.sd * b.sd / static_cast<double>(b.n);
+  const double se = std::sqrt(va + vb);
+  // Welch–Satterthwaite degrees of freedom (both variances 0: the pooled count)
+  const double df =
+      se == 0.0
+          ? static_cast<double>(a.n + b.n - 2)
+          : (va + vb) * (va + vb) /
+                (va * va / static_cast<double>(a.n - 1) + vb * vb / static_cast<double>(b.n - 1));
+  const double half = StudentTQuantile(0.975, std::max(1.0, df)) * se;
+  d.mean = a.mean - b.mean;
+  d.low = d.mean - half;
+  d.high = d.mean + half;
+  d.ok = true;
+  return d;
+}
+
+Interval PercentShorter(const Stats& a, const Stats& b) {
+  Interval d;
+  if (a.n < 2 || b.n < 2 || a.mean <= 0.0 || b.mean <= 0.0) return d;
+  // r = ā / b̄; var r ≈ r²·(s_a²/(n_a ā²) + s_b²/(n_b b̄²)) (first-order delta method)
+  const double r = a.mean / b.mean;
+  const double rel = a.sd * a.sd / (static_cast<double>(a.n) * a.mean * a.mean) +
+                     b.sd * b.sd / (static_cast<double>(b.n) * b.mean * b.mean);
+  const double half = kZ975 * r * std::sqrt(rel);
+  d.mean = 100.0 * (1.0 - r);
+  d.low = 100.0 * (1.0 - (r + half));
+  d.high = 100.0 * (1.0 - (r - half));
+  d.ok = true;
+  return d;
+}
+
+std::vector<Experiment> Experiments() {
+  return {CoverageExperiment(false), CoverageExperiment(true),  GridSearchExperiment(),
+          SensorsExperiment(),       FailureExperiment(),       CommRangeExperiment(),
+          LevyMethodsExperiment(),   ClusteredExperiment(true), ClusteredExperiment(false),
+          MovingExperiment(),        FormationExperiment()};
+}
+
+}  // namespace swarm3d::scenarios::reproduce
