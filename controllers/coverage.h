@@ -111,6 +111,9 @@ class SpreadAgent : public Agent {
   Lattice CurrentLattice() const;
   /// The vertex the agent is at or flying to (valid in kRelocate and kSpread).
   VertexIndex vertex() const { return vertex_; }
+  /// The vertex's flying point (its position, kept off the walls), on the grid it was chosen
+  /// on (in consensus eq. cons2's q_i(K), the seed the round started with).
+  const Vec3& base_m() const { return base_m_; }
   /// The point it flies to now: its station about its vertex.
   const Vec3& goal_m() const { return goal_m_; }
   bool has_seed() const { return has_seed_; }
@@ -125,6 +128,8 @@ class SpreadAgent : public Agent {
   void FollowAnchor(const Observation& o);
   /// targets_ from the current grid.
   void ComputeTargets();
+  /// The target vertex of `lattice` nearest p (eq. cons2's C[q](p)).
+  VertexIndex NearestTarget(const Lattice& lattice, const Vec3& p) const;
   /// The point of the region (off its walls) nearest a vertex position: the flying goal.
   Vec3 Reachable(const Vec3& p) const;
   /// Whether a claim made from vertex position q would have reached this agent (directly, or

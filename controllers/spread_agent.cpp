@@ -107,6 +107,7 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
   const Vec3 before = seed_m_;
   seed_m_ = ConsensusAverage(seed_m_, seeds);
   // eq. "common": the frame's yaw and pitch by the same averaging (circular, so ±π is harmless)
+  const GridFrame frame_before{before, yaw_rad_, pitch_rad_};
   double turned_rad = 0.0;
   if (params_.agree_orientation) {
     const double yaw = CircularMean(yaw_rad_, yaws);
@@ -127,9 +128,12 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
       LocallyAgreed(before, seed_m_, seeds, tol) && turned_rad * context_.sensing_range_m <= tol;
   agreed_rounds_ = agreed ? agreed_rounds_ + 1 : 0;
 
-  // eq. cons2: move to the nearest vertex of the grid the current seed defines
-  const Lattice lattice = CurrentLattice();
-  vertex_ = lattice.Nearest(o.self.pose.position_m);
+  // eq. cons2: p_i(K+1) = C[q_i(K), R_s](p_i(K)), the vertex of V̂[q_i(K), R_s] nearest the
+  // vehicle, on the grid of the seed this round started with. A shape's agents snap to the
+  // whole grid: their V̂ is the shape, which stage St2 moves them into after the consensus.
+  const Lattice lattice(params_.grid, context_.sensing_range_m, frame_before);
+  vertex_ = params_.agree_orientation ? lattice.Nearest(o.self.pose.position_m)
+                                      : NearestTarget(lattice, o.self.pose.position_m);
   base_m_ = Reachable(lattice.Position(vertex_));
   if (agreed_rounds_ >= params_.agreement_rounds) EnterSpreading(o);
 
@@ -169,6 +173,19 @@ void SpreadAgent::EnterSpreading(const Observation& o) {
   }
   base_m_ = Reachable(lattice.Position(vertex_));
   stage_ = SpreadStage::kRelocate;
+}
+
+VertexIndex SpreadAgent::NearestTarget(const Lattice& lattice, const Vec3& p) const {
+  VertexIndex best = lattice.Nearest(p);
+  double best_m = std::numeric_limits<double>::infinity();
+  for (const VertexIndex& v : targets_fn_(lattice, context_.region)) {
+    const double d = Distance(lattice.Position(v), p);
+    if (d < best_m) {
+      best_m = d;
+      best = v;
+    }
+  }
+  return best;  // (no target vertex at all: the nearest of the grid)
 }
 
 void SpreadAgent::ComputeTargets() {

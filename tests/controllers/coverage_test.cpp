@@ -48,14 +48,44 @@ TEST(CoverageTest, ConsensusRoundAveragesSeedsAndMovesToTheNearestVertex) {
   EXPECT_NEAR(agent.seed_m().x, 40.0, 1e-12);
   EXPECT_NEAR(agent.seed_m().y, 40.0, 1e-12);
   EXPECT_NEAR(agent.seed_m().z, 30.0, 1e-12);
-  // eq. cons2: the goal is the nearest vertex of the grid of the new seed
-  const Lattice lattice(GridKind::kTruncatedOctahedron, 10.0, GridFrame{{40, 40, 30}});
-  EXPECT_EQ(agent.vertex(), lattice.Nearest({30, 60, 30}));
+  // eq. cons2: p_i(K+1) = C[q_i(K)](p_i(K)), the vertex of V̂ nearest it on the grid of the
+  // seed the round started with: in round 0 its own position, so it is on that vertex already
+  EXPECT_EQ(agent.vertex(), (VertexIndex{0, 0, 0}));
+  EXPECT_TRUE(d.at_goal);
   const auto* msg = dynamic_cast<const SpreadMessage*>(d.broadcast.get());
   ASSERT_NE(msg, nullptr);
   EXPECT_EQ(msg->stage, SpreadStage::kConsensus);
   EXPECT_EQ(msg->vertex, VertexKey(agent.vertex()));
-  EXPECT_FALSE(d.at_goal);  // it still has to fly there
+  // the next round snaps to the grid of q_i(1) = (40, 40, 30), and averages on
+  const Decision next = agent.Step(o);
+  const Lattice lattice(GridKind::kTruncatedOctahedron, 10.0, GridFrame{{40, 40, 30}});
+  EXPECT_EQ(agent.vertex(), lattice.Nearest({30, 60, 30}));
+  EXPECT_EQ(agent.base_m(), lattice.Position(agent.vertex()));
+  EXPECT_NEAR(agent.seed_m().x, (40.0 + 30.0 + 60.0) / 3.0, 1e-12);
+  EXPECT_FALSE(next.at_goal);  // it has to fly there
+}
+
+TEST(CoverageTest, ConsensusSnapsToTheNearestVertexOfTheTargetSet) {
+  // eq. cons2 snaps to V̂ = V ∩ M: a vehicle beyond the region's corner goes to the nearest
+  // vertex inside, not to the grid's nearest vertex outside
+  const Box region{{0, 0, 0}, {60, 60, 60}};
+  SpreadAgent agent(SpreadParams{}, RegionTargets(VertexSet::kInside));
+  agent.Reset(Context(0, 1, region, 10.0, 40.0, 1));
+  Observation o;
+  o.round_start = true;
+  o.self.pose.position_m = {30, 30, 30};
+  agent.Step(o);  // the seed: its own position
+  o.self.pose.position_m = {59.9, 59.9, 30.0};
+  agent.Step(o);
+  const Lattice lattice(GridKind::kTruncatedOctahedron, 10.0, GridFrame{{30, 30, 30}});
+  const VertexIndex outside = lattice.Nearest({59.9, 59.9, 30.0});
+  ASSERT_FALSE(region.Contains(lattice.Position(outside)));
+  EXPECT_TRUE(region.Contains(lattice.Position(agent.vertex())));
+  double best = 1e9;
+  for (const VertexIndex& v : lattice.VerticesIn(region, VertexSet::kInside)) {
+    best = std::min(best, Distance(lattice.Position(v), Vec3{59.9, 59.9, 30.0}));
+  }
+  EXPECT_DOUBLE_EQ(Distance(lattice.Position(agent.vertex()), Vec3{59.9, 59.9, 30.0}), best);
 }
 
 TEST(CoverageTest, ConsensusReachesAgreementOnAConnectedGraph) {

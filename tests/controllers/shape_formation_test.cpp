@@ -142,7 +142,7 @@ TEST(ShapeFormationTest, StagesEndWithEveryVehicleOnItsOwnVertexInsideTheShape) 
         sent[i] = agents[i]->Step(o).broadcast;
       }
       for (uint32_t i = 0; i < n; ++i)
-        pos[i] = agents[i]->CurrentLattice().Position(agents[i]->vertex());
+        pos[i] = agents[i]->base_m();
       outbox = std::move(sent);
       // formed: all spreading, each on a distinct vertex of the shape in the common frame
       const Lattice common = agents[0]->CurrentLattice();

@@ -78,7 +78,7 @@ struct Harness {
       sent[i] = agents[i]->Step(o).broadcast;
     }
     for (size_t i = 0; i < n; ++i) {
-      const Vec3 goal = agents[i]->CurrentLattice().Position(agents[i]->vertex());
+      const Vec3 goal = agents[i]->base_m();
       if (Distance(goal, positions[i]) > 1e-9) moved.push_back(static_cast<uint32_t>(i));
       positions[i] = goal;
     }
