@@ -105,7 +105,9 @@ std::string GridTable(const std::string& dir) {
   if (s.algorithm.params.Has("set") && s.algorithm.params.Choice("set") == "covering") {
     set = controllers::VertexSet::kCovering;
   }
-  const auto rows = controllers::CompareGrids(s.world.region, s.world.sensing.range_m, set);
+  // the runs' grids land anywhere within a cell, so the counts are means over random origins
+  constexpr uint32_t kOffsets = 300;
+  const auto rows = controllers::CompareGrids(s.world.region, s.world.sensing.range_m, set, kOffsets);
   const std::map<controllers::GridKind, int> thesis = {
       {controllers::GridKind::kTruncatedOctahedron, 100}, {controllers::GridKind::kCube, 172},
       {controllers::GridKind::kHexagonalPrism, 140}, {controllers::GridKind::kRhombicDodecahedron, 142}};
@@ -113,12 +115,14 @@ std::string GridTable(const std::string& dir) {
   std::string md = "Vertices of each grid in the coverage scenarios' region (" + Fmt(size.x) + " × " +
                    Fmt(size.y) + " × " + Fmt(size.z) + " m, R_s = " + Fmt(s.world.sensing.range_m) +
                    " m, set `" + (set == controllers::VertexSet::kInside ? "inside" : "covering") +
-                   "`), from `swarm3d grids`:\n\n| grid | vertices (thesis) | vertices (ours) | "
+                   "`), mean ± sd over " + std::to_string(kOffsets) +
+                   " random grid origins, as the runs see the grid (`swarm3d grids --offsets " +
+                   std::to_string(kOffsets) + "`):\n\n| grid | vertices (thesis) | vertices (ours) | "
                    "ratio to TO (thesis) | ratio to TO (ours) | volumetric quotient |\n|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     md += "| " + std::string(controllers::GridName(r.kind)) + " | " + std::to_string(thesis.at(r.kind)) +
-          " | " + std::to_string(r.vertices) + " | " + Fmt(thesis.at(r.kind) / 100.0) + " | " +
-          Fmt(r.ratio_to_truncated_octahedron) + " | " + Fmt(r.volumetric_quotient, 4) + " |\n";
+          " | " + Fmt(r.vertices_mean) + " ± " + Fmt(r.vertices_sd, 2) + " | " + Fmt(thesis.at(r.kind) / 100.0) +
+          " | " + Fmt(r.ratio_mean) + " | " + Fmt(r.volumetric_quotient, 4) + " |\n";
   }
   return md + "\n";
 }
