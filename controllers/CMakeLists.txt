@@ -21,7 +21,7 @@ target_link_libraries(swarm3d_grid_checks PUBLIC swarm3d::lattice swarm3d::contr
 add_library(swarm3d::grid_checks ALIAS swarm3d_grid_checks)
 
 # swarm3d_search: grid random search (ch. 3) and grid-based Lévy flight with its baselines (ch. 4-5).
-add_library(swarm3d_search STATIC grid_search.cpp levy_search.cpp)
+add_library(swarm3d_search STATIC grid_search.cpp levy_search.cpp search_map.cpp)
 target_link_libraries(swarm3d_search PUBLIC swarm3d::grid_checks)
 add_library(swarm3d::search ALIAS swarm3d_search)
 

@@ -14,9 +14,6 @@ namespace swarm3d::controllers {
 
 namespace {
 
-// origins closer than this fraction of R_s index the same vertices (no key conversion needed)
-constexpr double kSameGridFraction = 0.1;
-
 const char* StopRuleName(StopRule rule) {
   return rule == StopRule::kKnownCount ? "known_count" : "unknown_count";
 }
@@ -60,6 +57,9 @@ void SearchAgent::Reset(const AgentContext& context) {
   region_keys_.clear();
   visited_.clear();
   visited_count_ = 0;
+  gap_keys_.clear();
+  gap_visited_.clear();
+  widened_ = false;
   known_targets_.clear();
   arrivals_.clear();
 }
@@ -171,18 +171,6 @@ void SearchAgent::Start(const Vec3& position_m) {
   }
 }
 
-void SearchAgent::FreezeGrid() {
-  lattice_ = Lattice(config_.grid, context_.sensing_range_m, GridFrame{grid_seed_m_});
-  region_keys_.clear();
-  for (const VertexIndex& v : lattice_.VerticesIn(context_.region, config_.vertex_set)) {
-    region_keys_.push_back(VertexKey(v));
-  }
-  std::sort(region_keys_.begin(), region_keys_.end());
-  visited_.assign(region_keys_.size(), 0);
-  visited_count_ = 0;
-  grid_fixed_ = true;
-}
-
 bool SearchAgent::StopRuleMet() const {
   if (config_.stop_rule == StopRule::kKnownCount) {
     return known_targets_.size() >= config_.targets_total;
@@ -190,60 +178,8 @@ bool SearchAgent::StopRuleMet() const {
   return grid_fixed_ && !region_keys_.empty() && visited_count_ == region_keys_.size();
 }
 
-bool SearchAgent::Merge(const SearchMessage& message) {
-  for (const KnownTarget& t : message.targets) known_targets_.emplace(t.id.value, t.position_m);
-  if (!config_.use_grid || !grid_fixed_ || !message.grid_fixed) return false;
-  // the same grid up to a small offset: keys name the same vertices
-  if (Distance(message.grid_seed_m, grid_seed_m_) < kSameGridFraction * context_.sensing_range_m) {
-    if (config_.share_visited) {
-      for (uint64_t key : message.visited) MarkVisited(key);
-    }
-    return false;
-  }
-  // the same grid shifted by a lattice vector: keys are converted through positions
-  const Vec3 offset_m =
-      message.grid_seed_m - lattice_.Position(lattice_.Nearest(message.grid_seed_m));
-  const Lattice theirs(config_.grid, context_.sensing_range_m, GridFrame{message.grid_seed_m});
-  if (Norm(offset_m) < kSameGridFraction * context_.sensing_range_m) {
-    if (config_.share_visited) {
-      for (uint64_t key : message.visited) {
-        MarkVisited(VertexKey(lattice_.Nearest(theirs.Position(VertexFromKey(key)))));
-      }
-    }
-    return false;
-  }
-  // another grid: the lower grid id (then the lower seed) stands, the other adopts it
-  const bool theirs_first =
-      message.grid_id != grid_id_
-          ? message.grid_id < grid_id_
-          : std::tie(message.grid_seed_m.x, message.grid_seed_m.y, message.grid_seed_m.z) <
-                std::tie(grid_seed_m_.x, grid_seed_m_.y, grid_seed_m_.z);
-  if (!theirs_first) return false;
-  grid_seed_m_ = message.grid_seed_m;
-  grid_id_ = message.grid_id;
-  FreezeGrid();
-  ++adoptions_;
-  if (config_.share_visited) {
-    for (uint64_t key : message.visited) MarkVisited(key);
-  }
-  return true;
-}
-
 void SearchAgent::See(std::span<const TargetSighting> sightings) {
   for (const TargetSighting& s : sightings) known_targets_.emplace(s.id.value, s.position_m);
-}
-
-std::optional<size_t> SearchAgent::RegionIndex(uint64_t key) const {
-  auto it = std::lower_bound(region_keys_.begin(), region_keys_.end(), key);
-  if (it == region_keys_.end() || *it != key) return std::nullopt;
-  return static_cast<size_t>(it - region_keys_.begin());
-}
-
-void SearchAgent::MarkVisited(uint64_t key) {
-  if (const auto n = RegionIndex(key); n && !visited_[*n]) {
-    visited_[*n] = 1;
-    ++visited_count_;
-  }
 }
 
 Vec3 SearchAgent::GoalFor(const VertexIndex& v) const {
@@ -351,6 +287,7 @@ void SearchAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Agent
   // union of the vertices the agents arrived at, and revisits
   arrivals_seen_.resize(agents.size(), 0);
   const SearchAgent* reference = nullptr;
+  uint64_t widened = 0;
   for (size_t i = 0; i < agents.size(); ++i) {
     const auto* agent = dynamic_cast<const SearchAgent*>(agents[i]);
     if (agent == nullptr) continue;
@@ -361,7 +298,9 @@ void SearchAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Agent
     arrivals_seen_[i] = arrivals.size();
     const bool alive = i < snapshot.vehicles.size() && snapshot.vehicles[i].alive;
     if (alive && reference == nullptr) reference = agent;
+    widened += agent->widened();
   }
+  agents_widened_ = widened;
 
   // how far the agents' frozen grids are from one common grid (0 when consensus converged), at
   // every round end once all are frozen: parts that agreed apart converge when they meet
@@ -429,6 +368,7 @@ Summary SearchAlgorithm::Summarize() const {
   summary.emplace_back("revisits", static_cast<int64_t>(revisits_));
   summary.emplace_back("grid_mismatch_m", grid_mismatch_m_);
   summary.emplace_back("grid_adoptions", static_cast<int64_t>(grid_adoptions_));
+  summary.emplace_back("agents_widened", static_cast<int64_t>(agents_widened_));
   return summary;
 }
 

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -101,6 +102,9 @@ class SearchAgent : public Agent {
   void See(std::span<const TargetSighting> sightings);
   /// Index of a key in region_keys(), if it is a region vertex.
   std::optional<size_t> RegionIndex(uint64_t key) const;
+  /// With the `inside` set: the agent has visited every vertex of V ∩ M it knows of and now
+  /// also searches the cells beyond (the covering set), where V ∩ M leaves gaps at the walls.
+  bool widened() const { return widened_; }
 
  protected:
   /// Picks the next goal after an arrival in the search phase; sets goal_m_ (and, on a grid,
@@ -126,6 +130,11 @@ class SearchAgent : public Agent {
   void Start(const Vec3& position_m);
   void FreezeGrid();
   bool StopRuleMet() const;
+  /// `inside` set, every vertex of it visited: the cells V ∩ M leaves unseen join the search.
+  void Widen();
+  /// Takes the grid of seed_m (one that indexes about the same vertices), carrying over what
+  /// it knows visited, its arrivals and its goal vertex, by position.
+  void Rebase(const Vec3& seed_m, uint32_t grid_id);
 
   Guidance guidance_;
   bool started_ = false;
@@ -138,6 +147,10 @@ class SearchAgent : public Agent {
   std::vector<uint64_t> region_keys_;
   std::vector<uint8_t> visited_;
   size_t visited_count_ = 0;
+  /// `inside` set: the covering vertices V ∩ M lacks (ascending), and those heard visited
+  std::vector<uint64_t> gap_keys_;
+  std::set<uint64_t> gap_visited_;
+  bool widened_ = false;
   std::map<uint32_t, Vec3> known_targets_;
   std::vector<uint64_t> arrivals_;
 };
@@ -208,6 +221,7 @@ class SearchAlgorithm : public Algorithm {
   double grid_mismatch_m_ = -1.0;
   int64_t consensus_rounds_ = -1;  ///< rounds until every live agent's grid was frozen
   uint64_t grid_adoptions_ = 0;    ///< grids adopted when parts that agreed apart met
+  uint64_t agents_widened_ = 0;    ///< `inside` set: agents searching the gaps beyond V ∩ M
   std::vector<Vec3> drawn_visited_m_;
   std::vector<Vec3> drawn_vacant_m_;
 };

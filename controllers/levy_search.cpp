@@ -2,6 +2,7 @@
 #include "controllers/levy_search.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -25,6 +26,9 @@ double LevySearchAgent::DrawLength() {
 void LevySearchAgent::PickNextGoal(const Vec3& from) {
   const bool on_grid = method_ != LevyMethod::kLevy;
   const Vec3 start_m = on_grid ? lattice_.Position(current_) : from;
+  // prefer_unvisited: the last step that landed on a visited vertex, taken if no draw finds a
+  // vertex the agent does not know visited
+  std::optional<VertexIndex> visited_fallback;
   for (uint32_t attempt = 0; attempt < step_.max_redraws; ++attempt) {
     // step 1: a direction uniform on the sphere
     const Vec3 direction = rng_.UnitSphere();
@@ -41,15 +45,25 @@ void LevySearchAgent::PickNextGoal(const Vec3& from) {
     }
     // step 3: the grid vertex nearest the endpoint; a step that does not move is redrawn
     const VertexIndex v = lattice_.Nearest(end_m);
-    if (v == current_ || !RegionIndex(VertexKey(v))) {
+    const std::optional<size_t> index = RegionIndex(VertexKey(v));
+    if (v == current_ || !index) {
       ++redraws_;
+      continue;
+    }
+    if (step_.prefer_unvisited && visited(*index)) {
+      ++visited_redraws_;
+      visited_fallback = v;
       continue;
     }
     current_ = v;
     goal_m_ = GoalFor(v);
     return;
   }
-  // every draw was rejected: stay put this round
+  if (visited_fallback) {
+    current_ = *visited_fallback;
+    goal_m_ = GoalFor(current_);
+  }
+  // else every draw was rejected: stay put this round
 }
 
 bool ParseLevyMethod(std::string_view name, LevyMethod& method) {
@@ -100,6 +114,9 @@ AlgorithmInfo LevySearchAlgorithmInfo() {
                            "steps drawn per round before an agent whose steps all leave stays put");
   redraws.min = 1;
   info.params.push_back(redraws);
+  info.params.push_back(Spec("prefer_unvisited", ParamKind::kBool, false,
+                             "grid_levy, grid_normal: redraw steps that land on a vertex known "
+                             "visited (up to max_redraws), the chapter's reading of law1"));
 
   info.make = [](const ParamSet& params, const RunContext& run) -> std::unique_ptr<Algorithm> {
     LevyMethod method = LevyMethod::kGridLevy;
@@ -117,6 +134,7 @@ AlgorithmInfo LevySearchAlgorithmInfo() {
     step.normal_mean_m = params.Number("normal_mean_m");
     step.normal_sd_m = params.Number("normal_sd_m");
     step.max_redraws = static_cast<uint32_t>(params.Int("max_redraws"));
+    step.prefer_unvisited = params.Bool("prefer_unvisited");
     SearchAlgorithm::AgentFactory factory;
     if (method == LevyMethod::kNeighbouring) {
       factory = [config](VehicleId) -> std::unique_ptr<SearchAgent> {
@@ -127,8 +145,9 @@ AlgorithmInfo LevySearchAlgorithmInfo() {
         return std::make_unique<LevySearchAgent>(config, method, step);
       };
     }
-    return std::make_unique<SearchAlgorithm>(run, factory,
-                                             SearchLabels(config, params.Choice("method")));
+    Summary labels = SearchLabels(config, params.Choice("method"));
+    labels.emplace_back("prefer_unvisited", step.prefer_unvisited);
+    return std::make_unique<SearchAlgorithm>(run, factory, std::move(labels));
   };
   info.remarks = [](const ParamSet&, const RunContext& run) { return KnownCountRemarks(run); };
   return info;

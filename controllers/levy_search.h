@@ -23,6 +23,10 @@ struct LevyStepParams {
   double normal_mean_m = 20.0;
   double normal_sd_m = 10.0;
   uint32_t max_redraws = 100;  ///< steps drawn per round before the agent stays put
+  /// on a grid: a step that lands on a vertex the agent knows visited is redrawn, up to
+  /// max_redraws times, before the last such step is taken (the chapter's reading of law1: the
+  /// sensors "randomly move to visit unvisited vertices")
+  bool prefer_unvisited = false;
 };
 
 /// Ch. 4 steps 1–3: a direction uniform on the sphere, a step length from the law, the nearest
@@ -33,6 +37,8 @@ class LevySearchAgent : public SearchAgent {
 
   /// Steps drawn and rejected so far (left the region, or landed on the current vertex).
   uint64_t redraws() const { return redraws_; }
+  /// Steps redrawn because they landed on a visited vertex (prefer_unvisited).
+  uint64_t visited_redraws() const { return visited_redraws_; }
 
  protected:
   void PickNextGoal(const Vec3& from) override;
@@ -43,6 +49,7 @@ class LevySearchAgent : public SearchAgent {
   LevyMethod method_;
   LevyStepParams step_;
   uint64_t redraws_ = 0;
+  uint64_t visited_redraws_ = 0;
 };
 
 bool ParseLevyMethod(std::string_view name, LevyMethod& method);

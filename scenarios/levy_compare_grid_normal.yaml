@@ -15,6 +15,8 @@ vehicles:
   profile: quadrotor
   placement:
     kind: uniform
+    box: {min: [42, 42, 42], max: [58, 58, 58]}   # launched together: all within R_c (the
+                                                # consensus needs a connected network)
     min_spacing: 4
 
 comms:
@@ -32,7 +34,7 @@ algorithm:
   name: levy_search
   method: grid_normal
   grid: truncated_octahedron
-  vertex_set: covering
+  vertex_set: covering   # every cell meeting M: a Lévy step lands on a gap cell beyond V∩M only rarely
   alpha: 2.0             # p(l) ∝ l^-alpha, 1 < alpha <= 3
   l_min_m: 5.0           # half of R_s: short draws snap to a neighbour vertex on the grid
   normal_mean_m: 20.0    # grid_normal step length ~ N(20, 10) m

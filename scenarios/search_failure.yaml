@@ -34,7 +34,7 @@ algorithm:
   name: grid_search
   grid: truncated_octahedron
   neighbourhood: face
-  vertex_set: covering
+  vertex_set: inside     # the thesis's V∩M, widened to the cells beyond once all visited
   stop_rule: known_count
 
 stop:
@@ -42,13 +42,13 @@ stop:
   max_seconds: 20000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
-# every target found, the stop correct, rounds_to_stop 16-112, grids agreed within 0.24 m.
+# every target found, the stop correct, rounds_to_stop 16-112; grids then agree exactly (rebased on the standing grid).
 expect:
   success: true
   targets_found: 3
   stop_correct: true
   rounds_to_stop: {max: 200}
-  grid_mismatch_m: {max: 0.3}
+  grid_mismatch_m: {max: 0.05}   # the agreement tolerance: the standing grid is taken exactly
   collisions: 0
   wall_contacts: 0
   round_timeouts: 0

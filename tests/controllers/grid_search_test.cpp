@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <memory>
 #include <set>
 #include <vector>
@@ -178,7 +180,10 @@ TEST(GridSearchAgentTest, MergesVisitedVerticesAndTargetsFromNeighbours) {
   inbox = {MessageFrom(3, foreign)};
   drive.Round(inbox);
   EXPECT_EQ(agent.visited_count(), before_foreign);
-  EXPECT_NEAR(Distance(agent.lattice().frame().origin_m, {30, 30, 30}), 0.0, 1e-12);
+  // (it did take the shifted sender's seed, the standing one: the same vertices)
+  const Vec3 origin_m = agent.lattice().frame().origin_m;
+  EXPECT_EQ(origin_m, shifted->grid_seed_m);
+  EXPECT_NEAR(Distance(origin_m, mine.Position(mine.Nearest(origin_m))), 0.0, 1e-9);
 
   // the agent's broadcast carries what it knows
   const Decision d = drive.Round();
@@ -315,6 +320,96 @@ TEST(GridSearchAgentTest, WalksTheRegionVertexSetOnly) {
   // a lone agent's walk on the unvisited-first rule covers the whole map in the end
   EXPECT_TRUE(agent.done());
   EXPECT_EQ(agent.visited_count(), keys.size());
+}
+
+TEST(GridSearchAgentTest, AgentsThatFrozeCentimetresApartTakeTheStandingGridExactly) {
+  // the agreement test ends the consensus within its tolerance: a neighbour with a lower grid
+  // id 3 cm away gives its seed bit for bit, and what the agent knew moves with it
+  GridSearchAgent agent(Config(StopRule::kKnownCount, 3));
+  agent.Reset(Context(2));
+  Driver drive{agent, {30, 30, 30}};
+  drive.Round();
+  ASSERT_TRUE(agent.grid_fixed());
+  const auto keys = agent.region_keys();
+  auto mine = std::make_shared<SearchMessage>();
+  mine->grid_seed_m = {30, 30, 30};
+  mine->grid_id = 2;
+  mine->grid_fixed = true;
+  mine->visited = {keys[3], keys[7]};
+  std::vector<Message> inbox = {MessageFrom(3, mine)};
+  drive.Round(inbox);
+  const size_t known = agent.visited_count();
+  auto lower = std::make_shared<SearchMessage>();
+  lower->grid_seed_m = {30.03, 29.99, 30.01};
+  lower->grid_id = 0;
+  lower->grid_fixed = true;
+  inbox = {MessageFrom(0, lower)};
+  drive.Round(inbox);
+  EXPECT_EQ(agent.lattice().frame().origin_m, lower->grid_seed_m);
+  EXPECT_EQ(agent.grid_id(), 0u);
+  EXPECT_EQ(agent.adoptions(), 0u);  // not another grid: nothing is dropped
+  EXPECT_EQ(agent.visited_count(), known);
+  EXPECT_TRUE(agent.visited(*agent.RegionIndex(keys[3])));
+  EXPECT_TRUE(agent.visited(*agent.RegionIndex(keys[7])));
+  // a sender behind it (higher id) does not move it back
+  inbox = {MessageFrom(3, mine)};
+  drive.Round(inbox);
+  EXPECT_EQ(agent.lattice().frame().origin_m, lower->grid_seed_m);
+}
+
+TEST(GridSearchAgentTest, TheInsideSetWidensToTheGapsItLeavesAndSeesEveryPoint) {
+  // V ∩ M leaves points near the walls farther than R_s from every vertex inside; once those
+  // vertices are all visited the agent searches the covering cells beyond, so its arrivals
+  // see every point of the region before it stops
+  SearchConfig config = Config(StopRule::kUnknownCount, 0);
+  config.vertex_set = VertexSet::kInside;
+  GridSearchAgent agent(config);
+  agent.Reset(Context());
+  Driver drive{agent, {30, 30, 30}};
+  drive.Round();
+  const size_t inside = agent.region_keys().size();
+  const size_t covering =
+      agent.lattice().VerticesIn(Context().region, VertexSet::kCovering).size();
+  ASSERT_LT(inside, covering);
+  std::vector<Vec3> seen_from;
+  bool widened_before_all_inside = false;
+  for (int k = 0; k < 2000 && !agent.done(); ++k) {
+    drive.ArriveAndRound();
+    seen_from.push_back(drive.position_m);
+    widened_before_all_inside = widened_before_all_inside ||
+                                (agent.widened() && seen_from.size() < inside);
+  }
+  EXPECT_TRUE(agent.done());
+  EXPECT_TRUE(agent.widened());
+  EXPECT_FALSE(widened_before_all_inside);
+  EXPECT_EQ(agent.region_keys().size(), covering);
+  // a grid of sample points, the corners included
+  const Box region = Context().region;
+  for (double x = 0; x <= 60; x += 5) {
+    for (double y = 0; y <= 60; y += 5) {
+      for (double z = 0; z <= 60; z += 5) {
+        const Vec3 p{x, y, z};
+        double nearest = 1e9;
+        for (const Vec3& q : seen_from) nearest = std::min(nearest, Distance(p, q));
+        EXPECT_LE(nearest, kSensingM + 1e-9) << p.x << " " << p.y << " " << p.z;
+      }
+    }
+  }
+  // the thesis's set alone leaves some of them unseen
+  const auto v = agent.lattice().VerticesIn(region, VertexSet::kInside);
+  double worst = 0.0;
+  for (double x = 0; x <= 60; x += 5) {
+    for (double y = 0; y <= 60; y += 5) {
+      for (double z = 0; z <= 60; z += 5) {
+        double nearest = 1e9;
+        for (const VertexIndex& u : v) {
+          nearest = std::min(nearest, Distance(Vec3{x, y, z}, agent.lattice().Position(u)));
+        }
+        worst = std::max(worst, nearest);
+      }
+    }
+  }
+  EXPECT_GT(worst, kSensingM);
 }
 
 TEST(SearchAlgorithmTest, JudgesStopsAgainstTheTrueTargets) {

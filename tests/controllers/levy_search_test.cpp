@@ -143,6 +143,25 @@ TEST(LevySearchAgentTest, StepsStayInTheRegionAndOnItsVertices) {
   }
 }
 
+TEST(LevySearchAgentTest, PreferringUnvisitedVerticesVisitsMoreOfThemInTheSameSteps) {
+  // the reading of law1 as "randomly move to visit unvisited vertices": a step landing on a
+  // vertex the agent knows visited is redrawn, so the same number of steps covers more vertices
+  const Box region{{0, 0, 0}, {60, 60, 40}};
+  size_t covered[2] = {0, 0};
+  for (const bool prefer : {false, true}) {
+    LevyStepParams step;
+    step.l_min_m = 5.0;
+    step.prefer_unvisited = prefer;
+    LevySearchAgent agent(Config(true), LevyMethod::kGridLevy, step);
+    agent.Reset(Context(region, 11));
+    const auto goals = Goals(agent, {30, 30, 20}, 60);
+    covered[prefer] = agent.visited_count();
+    EXPECT_EQ(agent.visited_redraws() > 0, prefer);
+    for (size_t k = 1; k < goals.size(); ++k) EXPECT_FALSE(goals[k] == goals[k - 1]);
+  }
+  EXPECT_GT(covered[1], covered[0] + 5) << covered[0] << " vs " << covered[1];
+}
+
 TEST(LevySearchAgentTest, StopsWhenItKnowsEveryTarget) {
   SearchConfig config = Config(true);
   config.targets_total = 2;
