@@ -72,9 +72,10 @@ struct SpreadClaim {
 
 enum class SpreadStage : uint8_t { kConsensus, kRelocate, kSpread };
 
-/// What a coverage or shape agent broadcasts each round.
 /// No anchor yet: the agent still agrees on the grid by consensus.
 inline constexpr uint32_t kNoAnchor = 0xffffffffu;
+
+/// What a coverage or shape agent broadcasts each round.
 
 struct SpreadMessage : MessagePayload {
   SpreadStage stage = SpreadStage::kConsensus;
@@ -93,6 +94,10 @@ struct SpreadMessage : MessagePayload {
   uint16_t vacancy_hops = kNoVacancy;  ///< gradient rule: hops from its vertex to a vacancy
   /// spreading: the id of the agent whose grid (seed_m, yaw, pitch) it uses, the lowest it knows
   uint32_t anchor = kNoAnchor;
+  /// lossy links: the senders it heard this round and the vertex each named, by ascending id
+  /// (what each claimed is in relayed), so a receiver that lost a sender's message still
+  /// learns where it was and whether it claimed
+  std::vector<std::pair<uint32_t, uint64_t>> heard_at;
 };
 
 /// One vehicle's coverage/shape controller: consensus, (relocation), spreading.
@@ -199,6 +204,9 @@ class SpreadAgent : public Agent {
   };
   std::vector<Heard> heard_;
   std::vector<SpreadClaim> known_claims_;  ///< claims heard (direct and relayed), recent rounds
+  /// lossy links: senders whose last-round message a relay heard, with the vertex it named
+  /// (ascending id)
+  std::vector<std::pair<uint32_t, uint64_t>> told_by_relay_;
   std::vector<uint8_t> claim_seen_;        ///< scratch: (round mod 4, claimant) already known
   /// where this round's senders were when they heard last round's claims (relay points)
   std::vector<Vec3> hearers_;

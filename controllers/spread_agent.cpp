@@ -44,6 +44,7 @@ void SpreadAgent::Reset(const AgentContext& context) {
   anchor_ = kNoAnchor;
   heard_.clear();
   known_claims_.clear();
+  told_by_relay_.clear();
   hearers_.clear();
 }
 
@@ -153,7 +154,8 @@ void SpreadAgent::EnterSpreading(const Observation& o) {
       widest_m = std::max(widest_m, Distance(lattice.Position(a), lattice.Position(b)));
     }
   }
-  all_direct_ = widest_m <= context_.comm_range_m - params_.comm_margin_m;
+  all_direct_ =
+      !params_.lossy_links && widest_m <= context_.comm_range_m - params_.comm_margin_m;
   anchor_ = context_.id.value;
   const std::vector<VertexIndex> targets = targets_fn_(lattice, context_.region);
   targets_.clear();
@@ -306,10 +308,21 @@ bool SpreadAgent::KnownRivalsHeard(const Lattice& lattice, const VertexIndex& u,
   for (const VertexIndex& q : lattice.Neighbours(u, params_.neighbourhood)) {
     step_m = std::max(step_m, Distance(lattice.Position(q), u_m));
   }
+  // (a relayed claim is decided a round after `told`: a sender lost then may have been heard by
+  // a relay, whose message of this round lists it and relays any claim it made)
+  const bool relays_tell = told + 1 == now;
   for (const Heard& h : heard_) {
     // heard in the round that carries its claim, if it made one: that claim is known
     if (h.round >= told && h.round - told < 32 && ((h.rounds_heard >> (h.round - told)) & 1u)) {
       continue;
+    }
+    if (relays_tell) {
+      const auto told_at = std::lower_bound(told_by_relay_.begin(), told_by_relay_.end(),
+                                            std::pair<uint32_t, uint64_t>{h.id, 0});
+      if (told_at != told_by_relay_.end() && told_at->first == h.id) {
+        if (told_at->second == VertexKey(u)) return false;  // it holds u
+        continue;  // elsewhere, and any claim it made is relayed
+      }
     }
     if (h.vertex == VertexKey(u)) return false;  // it may hold u still
     if (!h.may_claim) continue;
@@ -420,9 +433,11 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   for (const SpreadClaim& c : known_claims_) fresh(c);
   // who was heard where in the last rounds, and the hop counts to a vacancy at each vertex
   std::map<uint64_t, uint16_t> hops_at;
+  told_by_relay_.clear();
   for (const Message& m : o.inbox) {
     const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
     if (p == nullptr) continue;
+    told_by_relay_.insert(told_by_relay_.end(), p->heard_at.begin(), p->heard_at.end());
     hearers_.push_back(p->previous_m);
     Remember(m.from, *p, now);
     if (p->stage == SpreadStage::kSpread) {
@@ -440,6 +455,21 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   }
   for (const SpreadClaim& c : heard) {
     if (fresh(c)) known_claims_.push_back(c);
+  }
+  std::sort(told_by_relay_.begin(), told_by_relay_.end());
+  told_by_relay_.erase(std::unique(told_by_relay_.begin(), told_by_relay_.end()),
+                       told_by_relay_.end());
+  // a relay's report is a hearing one round old: it keeps a sender whose own messages were lost
+  // remembered where it was
+  for (const auto& [id, vertex] : told_by_relay_) {
+    if (id == context_.id.value || now == 0) continue;
+    auto it = std::find_if(heard_.begin(), heard_.end(), [&](const Heard& h) { return h.id == id; });
+    if (it == heard_.end()) it = heard_.insert(heard_.end(), Heard{id});
+    if (it->rounds_heard != 0 && it->round >= now - 1) continue;
+    const uint64_t since = now - 1 - it->round;
+    it->rounds_heard = since >= 32 ? 0u : it->rounds_heard << since;
+    it->round = now - 1;
+    it->vertex = vertex;
   }
   only_spreading = only_spreading && senders_spreading;
   // a sender not heard this round (a lost message) still holds what it last said it held
@@ -467,7 +497,11 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
                  (claim_.direct ? senders_spreading : only_spreading);
     for (const SpreadClaim& c : known_claims_) {
       if (!enter) break;
-      if (c.vertex != claim_.vertex || c.round != claim_.round || c.from == claim_.from) continue;
+      if (c.vertex != claim_.vertex || c.from == claim_.from) continue;
+      // under loss, an earlier rival claim learnt of only now (its message lost, then relayed)
+      // may have entered already
+      if (params_.lossy_links && c.round < claim_.round) enter = false;
+      if (c.round != claim_.round) continue;
       enter = std::tie(claim_.ticket, claim_.from) < std::tie(c.ticket, c.from);
     }
     const VertexIndex u = VertexFromKey(claim_.vertex);
@@ -525,8 +559,10 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
           moved = true;
         } else {
           has_claim_ = true;
+          // under loss every claim is relayed: decided a round later, when relays can tell
+          // of rivals whose own messages were lost
           claim_ = SpreadClaim{context_.id.value, VertexKey(pick), now, rng_.Next(),
-                               RivalsHeard(lattice, pick, false)};
+                               !params_.lossy_links && RivalsHeard(lattice, pick, false)};
         }
       }
     } else if (gradient && VacancyHops(lattice, occupied, hops_at) > 1 &&
@@ -555,12 +591,22 @@ void SpreadAgent::SpreadRound(const Observation& o, SpreadMessage& out) {
   DescribeSelf(o, out);
   out.guest = gradient && !holder_;
   if (gradient) out.vacancy_hops = VacancyHops(lattice, occupied, hops_at);
-  out.has_claim = has_claim_ && claim_.round == now;
+  // (under loss a claim is said again until it is decided: a rival that lost the first message
+  // learns of it, through relays too, before it decides its own)
+  out.has_claim = has_claim_ && (claim_.round == now || params_.lossy_links);
   out.claim = claim_;
   // only claims decided with relays need relaying: a direct claim's rivals heard it themselves
   std::erase_if(heard, [](const SpreadClaim& c) { return c.direct; });
   out.relayed = std::move(heard);
   out.heard_only_spreading = senders_spreading;
+  if (params_.lossy_links) {
+    for (const Message& m : o.inbox) {
+      if (const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get())) {
+        out.heard_at.emplace_back(m.from.value, p->vertex);
+      }
+    }
+    std::sort(out.heard_at.begin(), out.heard_at.end());
+  }
 }
 
 }  // namespace swarm3d::controllers

@@ -147,12 +147,15 @@ TEST(SpreadRulesTest, UnderMessageLossNoVertexTakesTwoNewcomers) {
   // hold the vertex or claim it (remembered for a few rounds where it said it was), so a lost
   // claim cannot put a second newcomer there; the gradient rule's holders never claim, so few
   // senders must be heard and the grid fills
-  const RuleFigures gradient = Trials(SpreadRule::kGradient, 20, 1500, 0.3);
-  EXPECT_GE(gradient.full, 19);
+  // (claims are relayed under loss, and relays say whom they heard and where, so a sender whose
+  // own message was lost is still known)
+  const RuleFigures gradient = Trials(SpreadRule::kGradient, 50, 1500, 0.3);
+  EXPECT_GE(gradient.full, 48);
   EXPECT_EQ(gradient.conflicts, 0);
   EXPECT_FALSE(gradient.occupancy_dropped);
-  // under the random rule every neighbour may claim, so entries are rare; still none collide
-  const RuleFigures random = Trials(SpreadRule::kExclusive, 5, 200, 0.3);
+  // under the random rule every neighbour may claim, so entries are rarer; still none collide
+  const RuleFigures random = Trials(SpreadRule::kExclusive, 5, 400, 0.3);
+  EXPECT_GE(random.full, 4);
   EXPECT_EQ(random.conflicts, 0);
   EXPECT_FALSE(random.occupancy_dropped);
 }
