@@ -98,27 +98,46 @@ SpreadMeasures CoverageAlgorithm::Measure(const engine::Snapshot& snapshot,
       std::min(std::sqrt(3.0) * guidance.StationSpacing() + params_.guidance.arrival_tolerance_m,
                0.5 * lattice.VertexSpacing()));
   const double clearance_m = run_.world.profile.radius_m + kCoverageWallClearance_m;
+  // each live vehicle's target vertices within reach, nearest first: every target's flying
+  // point is tried, since a covering vertex up to R_s beyond a wall is flown to at the wall,
+  // nearer the vehicle than vertices the lattice ranks nearer
+  std::vector<std::pair<Vec3, uint64_t>> points;
+  points.reserve(targets.size());
+  for (const VertexIndex& v : targets) {
+    points.emplace_back(snapshot.region.Clamp(lattice.Position(v), clearance_m), VertexKey(v));
+  }
+  std::vector<std::vector<std::pair<double, uint64_t>>> reach(n);
+  std::vector<uint64_t> at(n, 0);
   for (size_t i = 0; i < n; ++i) {
     if (!snapshot.vehicles[i].alive) continue;
     const Vec3& p = snapshot.vehicles[i].pose.position_m;
-    const VertexIndex nearest = lattice.Nearest(p);
-    std::vector<VertexIndex> candidates = lattice.Neighbours(nearest, Neighbourhood::kIndex27);
-    candidates.push_back(nearest);
-    auto held = holders.end();
-    double best = on_vertex_m;
-    for (const VertexIndex& v : candidates) {
-      auto it = holders.find(VertexKey(v));
-      if (it == holders.end()) continue;
-      const double d = Distance(snapshot.region.Clamp(lattice.Position(v), clearance_m), p);
-      if (d <= best) {
-        best = d;
-        held = it;
-      }
+    for (const auto& [point_m, key] : points) {
+      const double d = Distance(point_m, p);
+      if (d <= on_vertex_m) reach[i].emplace_back(d, key);
     }
-    if (held == holders.end()) {
+    std::sort(reach[i].begin(), reach[i].end());
+    if (reach[i].empty()) {
       ++m.off_target;
     } else {
-      ++held->second;
+      at[i] = reach[i].front().second;
+      ++holders[at[i]];
+    }
+  }
+  // vertices beyond the walls (the covering set) are flown to at the nearest point inside, and
+  // near a corner two of those points can lie within a station spacing: a vehicle counted twice
+  // over there holds the vacant one beside it (vehicles in id order, vertices in index order)
+  for (const VertexIndex& v : targets) {
+    const uint64_t key = VertexKey(v);
+    if (holders[key] > 0) continue;
+    for (size_t i = 0; i < n; ++i) {
+      if (reach[i].empty() || holders[at[i]] < 2) continue;
+      const bool near = std::any_of(reach[i].begin(), reach[i].end(),
+                                    [&](const auto& r) { return r.second == key; });
+      if (!near) continue;
+      --holders[at[i]];
+      at[i] = key;
+      ++holders[key];
+      break;
     }
   }
   m.vertices = targets.size();

@@ -148,6 +148,52 @@ TEST(CoverageTest, TooFewVehiclesNeverFill) {
   EXPECT_GE(o.occupied, 15u);  // nearly every vehicle ends up holding a vertex of its own
 }
 
+TEST(CoverageTest, EvaluatorCountsAVehicleAtTheWallPointOfACoveringVertexFarBeyondIt) {
+  // a covering vertex up to R_s below the floor is flown to at the floor, where the lattice's
+  // nearest vertex is another one; and a vehicle on a station √2 spacings off its vertex holds it
+  RunContext run;
+  run.world.region = Box{{0, 0, 0}, {50, 50, 40}};
+  run.world.sensing.range_m = 10.0;
+  run.world.comms.range_m = 40.0;
+  SpreadParams params;
+  params.set = VertexSet::kCovering;
+  params.agreement_rounds = 1;
+  CoverageAlgorithm algorithm(params, RegionTargets(VertexSet::kCovering), run);
+  const Vec3 seed{25, 25, 9.55};  // a vertex 8.3 m below the floor, the next 9.5 m above it
+  auto agent = std::make_unique<SpreadAgent>(params, RegionTargets(VertexSet::kCovering));
+  agent->Reset(Context(0, 1, run.world.region, 10.0, 40.0, 1));
+  Observation o;
+  o.round_start = true;
+  o.self.pose.position_m = seed;
+  agent->Step(o);
+  std::vector<Agent*> agents = {agent.get()};
+  const Lattice lattice(GridKind::kTruncatedOctahedron, 10.0, GridFrame{seed});
+  const auto targets = lattice.VerticesIn(run.world.region, VertexSet::kCovering);
+  const double clearance_m = run.world.profile.radius_m + kCoverageWallClearance_m;
+  // the covering vertex farthest below the floor whose floor point ranks another vertex nearest
+  VertexIndex deep;
+  double depth = 0.0;
+  for (const VertexIndex& v : targets) {
+    const Vec3 p = run.world.region.Clamp(lattice.Position(v), clearance_m);
+    if (lattice.Position(v).z < -depth && !(lattice.Nearest(p) == v)) {
+      depth = -lattice.Position(v).z;
+      deep = v;
+    }
+  }
+  ASSERT_GT(depth, 5.0);
+  engine::Snapshot snap;
+  snap.region = run.world.region;
+  snap.sensing_range_m = 10.0;
+  snap.vehicles.resize(1);
+  snap.vehicles[0].pose.position_m = run.world.region.Clamp(lattice.Position(deep), clearance_m);
+  EXPECT_EQ(algorithm.Measure(snap, agents).occupied, 1u);
+  // a station one spacing out along two axes (a cube-lattice station 7-18)
+  const Guidance guidance(run.world.profile, params.guidance, run.world.avoidance, run.world.dt_s);
+  const double s = guidance.StationSpacing();
+  snap.vehicles[0].pose.position_m = lattice.Position(VertexIndex{0, 0, 0}) + Vec3{s, s, 0};
+  EXPECT_EQ(algorithm.Measure(snap, agents).occupied, 1u);
+}
+
 TEST(CoverageTest, EvaluatorCountsOccupancyFromTheSnapshot) {
   RunContext run;
   run.world.region = Box{{0, 0, 0}, {50, 50, 40}};
