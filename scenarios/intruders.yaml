@@ -46,13 +46,14 @@ stop:
   max_rounds: 4000
   max_seconds: 20000
 
-# What `swarm3d check` holds this scenario to. Measured with physics on over 5 trials:
-# 3 filled the grid and saw every intruder; two livelock short of full coverage
-# (also without physics). Trial 0 succeeds in 300 rounds.
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials: all 50
+# filled the grid and saw every intruder, in 18.1 spreading steps on average (rounds_to_full
+# 29.1, 22-42), no contact, closest gap 0.18 m; in 8 trials a round ended by its timeout (the
+# cause is not yet looked into).
 expect:
   success: true
   occupancy: {min: 1}
-  rounds_to_full: {max: 400}
+  rounds_to_full: {max: 100}
   collisions: 0
   wall_contacts: 0
   round_timeouts: 0
