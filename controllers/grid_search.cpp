@@ -302,6 +302,10 @@ void SearchAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Agent
   }
   agents_widened_ = widened;
 
+  // agents without a grid (continuous Lévy) have no consensus: their search starts at once
+  if (reference != nullptr && !reference->uses_grid() && consensus_rounds_ < 0) {
+    consensus_rounds_ = 0;
+  }
   // how far the agents' frozen grids are from one common grid (0 when consensus converged), at
   // every round end once all are frozen: parts that agreed apart converge when they meet
   if (reference != nullptr && reference->grid_fixed()) {

@@ -72,6 +72,8 @@ class SearchAgent : public Agent {
   bool done() const { return done_; }
   /// The consensus phase is over and the grid is frozen.
   bool grid_fixed() const { return grid_fixed_; }
+  /// Whether the agent searches on a grid (continuous Lévy agents do not, and agree on none).
+  bool uses_grid() const { return config_.use_grid; }
   /// The agent's current grid (for continuous agents: a fixed grid used for metrics only).
   const Lattice& lattice() const { return lattice_; }
   /// Vertices of the region in the frozen grid, ascending VertexKey (empty before the freeze).

@@ -82,6 +82,15 @@ TEST(SearchScenarios, LevyCompareMethodsFindAll) {
     ExpectFindsAll(std::string("levy_compare_") + m, 1);
   }
 }
+TEST(SearchScenarios, ContinuousLevyHasNoConsensusSoEveryRoundIsASearchStep) {
+  const RunResult& r = RunTrial("levy_compare_levy", 1).result;
+  ASSERT_TRUE(r.success);
+  EXPECT_EQ(std::get<int64_t>(Get(r.summary, "consensus_rounds")), 0);
+  const int64_t find_all = std::get<int64_t>(Get(r.summary, "rounds_to_find_all"));
+  EXPECT_GT(find_all, 0);
+  EXPECT_EQ(std::get<int64_t>(Get(r.summary, "search_steps")), find_all);
+}
+
 TEST(SearchScenarios, MovingTargetsFindAll) { ExpectFindsAll("moving_targets", 0); }
 TEST(SearchScenarios, MovingFailureFindsAll) { ExpectFindsAll("moving_failure", 0); }
 
