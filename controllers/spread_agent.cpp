@@ -200,10 +200,10 @@ void SpreadAgent::ComputeTargets() {
 void SpreadAgent::FollowAnchor(const Observation& o) {
   // The averaging of eq. cons1 only converges: agents that passed the agreement test still hold
   // grids up to the tolerance apart, and a vertex that near a wall can be in one agent's V̂ and
-  // not in its neighbour's. Their target sets then never agree, and the coverage can stall one
-  // vertex short. So a spreading agent takes the grid of the lowest id it hears of (min-id
-  // flooding): within the network's diameter in rounds every agent holds one grid, bit for bit,
-  // and no vertex moves by more than the agreement spread.
+  // not in its neighbour's, so their target sets could differ. A spreading agent therefore takes
+  // the grid of the lowest id it hears of (min-id flooding): within the network's diameter in
+  // rounds every agent holds one grid, bit for bit, and no vertex moves by more than the
+  // agreement spread.
   const SpreadMessage* lowest = nullptr;
   for (const Message& m : o.inbox) {
     const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
