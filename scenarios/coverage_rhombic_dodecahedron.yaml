@@ -43,8 +43,9 @@ stop:
   max_rounds: 2000
   max_seconds: 20000
 
-# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials of this
-# setting: 9 filled the grid (rounds_to_full 176-298); one reached 99.4 % in 2 000 rounds.
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials of this
+# setting (at 9620f49): all 50 filled the grid, rounds_to_full 111-287 (spreading_steps 179 on
+# average), no contact, the closest gap 0.15 m; one trial had a round end by its timeout.
 expect:
   success: true
   occupancy: {min: 1}

@@ -44,8 +44,9 @@ stop:
   max_rounds: 2000
   max_seconds: 20000
 
-# What `swarm3d check` holds this scenario to. Measured with physics on over 10 trials of this
-# setting: all filled the grid, rounds_to_full 71-144 (spreading_steps 59-131).
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials of this
+# setting (at 9620f49): all 50 filled the grid, rounds_to_full 55-191 (spreading_steps 79.6 on
+# average), no contact, the closest surface gap 0.11 m.
 expect:
   success: true
   occupancy: {min: 1}
