@@ -261,10 +261,12 @@ Experiment GridSearchExperiment() {
                                      : "Ours is a larger advantage than the thesis's 28 %. ");
     if (seconds.ok) {
       text += "In simulated seconds TO is " + Percent(seconds) + " shorter";
-      if (Known(to.rounds) && Known(cube.rounds) && to.rounds.mean > 0 && cube.rounds.mean > 0) {
-        text += ": a TO step takes " + Fmt(to.seconds.mean / to.rounds.mean) + " s, a cube step " +
-                Fmt(cube.seconds.mean / cube.rounds.mean) +
-                " s (TO's neighbours are farther apart)";
+      // seconds to find all run from the start, consensus included: per round to find all
+      const Stats to_all = StatsOf(to.summary, "rounds_to_find_all");
+      const Stats cube_all = StatsOf(cube.summary, "rounds_to_find_all");
+      if (Known(to_all) && Known(cube_all) && to_all.mean > 0 && cube_all.mean > 0) {
+        text += ": a TO round takes " + Fmt(to.seconds.mean / to_all.mean) + " s, a cube round " +
+                Fmt(cube.seconds.mean / cube_all.mean) + " s";
       }
       text += ". ";
     }

@@ -29,7 +29,11 @@ RowResult Measured(const Row& row, const std::string& key, const std::vector<dou
   r.seconds = Summarize(seconds);
   r.summary.trials = steps.size();
   r.summary.successes = steps.size();
-  r.summary.metrics = {{key, r.rounds}, {"consensus_rounds", Summarize(std::vector<double>{12.0})}};
+  std::vector<double> all;  // rounds to find all: the steps and 12 rounds of consensus
+  for (double s : steps) all.push_back(s + 12.0);
+  r.summary.metrics = {{key, r.rounds},
+                       {"consensus_rounds", Summarize(std::vector<double>{12.0})},
+                       {"rounds_to_find_all", Summarize(all)}};
   return r;
 }
 
@@ -87,7 +91,8 @@ TEST(ReproduceRemarkTest, GridSearchSaysWhetherTheIntervalExcludesZeroAndHoldsTh
   const std::string vague = x.remark({Measured(x.rows[0], "search_steps", Around(95, 40, 5)),
                                       Measured(x.rows[1], "search_steps", Around(100, 40, 5))});
   EXPECT_NE(vague.find("includes 0"), std::string::npos) << vague;
-  EXPECT_NE(vague.find("a TO step takes 3 s"), std::string::npos) << vague;
+  // seconds over rounds to find all: 3·95 / (95 + 12)
+  EXPECT_NE(vague.find("a TO round takes 2.66 s"), std::string::npos) << vague;
 }
 
 TEST(ReproduceRemarkTest, CoverageCountsTheThesisFiguresInsideOurIntervalsAndTheOrder) {
