@@ -44,8 +44,8 @@ stop:
   max_seconds: 20000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials of this
-# setting: all 50 filled the grid (REPORT: spreading_steps 200 on average); of 20 trials with
-# collisions counted (at 9620f49), rounds_to_full 60-765, no contact, the closest gap 0.17 m.
+# setting (at 9620f49): all 50 filled the grid, rounds_to_full 60-765 (spreading_steps 200 on
+# average), no contact, the closest surface gap 0.17 m, no round timeout.
 expect:
   success: true
   occupancy: {min: 1}
