@@ -106,9 +106,9 @@ void SpreadAgent::ConsensusRound(const Observation& o, SpreadMessage& out) {
   }
   // eq. cons1: the seed becomes the average of own and neighbours' seeds
   const Vec3 before = seed_m_;
+  const GridFrame frame_before{before, yaw_rad_, pitch_rad_};  // q_i(K)'s grid, for eq. cons2
   seed_m_ = ConsensusAverage(seed_m_, seeds);
   // eq. "common": the frame's yaw and pitch by the same averaging (circular, so ±π is harmless)
-  const GridFrame frame_before{before, yaw_rad_, pitch_rad_};
   double turned_rad = 0.0;
   if (params_.agree_orientation) {
     const double yaw = CircularMean(yaw_rad_, yaws);

@@ -194,6 +194,37 @@ TEST(CoverageTest, EvaluatorCountsAVehicleAtTheWallPointOfACoveringVertexFarBeyo
   EXPECT_EQ(algorithm.Measure(snap, agents).occupied, 1u);
 }
 
+TEST(CoverageTest, AVehicleLeftAloneAboutItsVertexMovesInToTheVertex) {
+  // sharing its vertex with a lower id it takes another station; once that one is gone it flies
+  // to the vertex itself, not on to the spot it held (which the judge may count for nothing);
+  // the region holds that one vertex only, so there is nowhere else to claim
+  const Box region{{20, 20, 15}, {30, 30, 25}};
+  SpreadParams quick;
+  quick.agreement_rounds = 1;
+  SpreadAgent agent(quick, RegionTargets(VertexSet::kInside));
+  agent.Reset(Context(1, 2, region, 10.0, 40.0, 1));
+  Observation o;
+  o.round_start = true;
+  o.self.pose.position_m = {25, 25, 20};
+  agent.Step(o);  // the seed is its position: agreed at once, spreading from there
+  ASSERT_EQ(agent.stage(), SpreadStage::kSpread);
+  auto other = std::make_shared<SpreadMessage>();
+  other->stage = SpreadStage::kSpread;
+  other->seed_m = agent.seed_m();
+  other->vertex = VertexKey(agent.vertex());
+  other->base_m = agent.base_m();
+  other->station = 0;
+  o.round = 1;
+  const std::vector<Message> inbox = {Message{VehicleId{0}, other}};
+  o.inbox = inbox;
+  agent.Step(o);
+  EXPECT_GT(Distance(agent.goal_m(), agent.base_m()), 1.0);  // a station of its own, off the point
+  o.round = 2;
+  o.inbox = {};
+  agent.Step(o);
+  EXPECT_EQ(agent.goal_m(), agent.base_m());
+}
+
 TEST(CoverageTest, EvaluatorCountsOccupancyFromTheSnapshot) {
   RunContext run;
   run.world.region = Box{{0, 0, 0}, {50, 50, 40}};
