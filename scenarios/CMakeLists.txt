@@ -27,6 +27,8 @@ add_library(swarm3d_scenarios STATIC
   cmd_tune.cpp
   reproduce.cpp
   reproduce_cases.cpp
+  reproduce_levy_cases.cpp
+  reproduce_text.cpp
   trial_codec.cpp
   trial_farm.cpp
   ranks.cpp

@@ -24,6 +24,8 @@ comms:
 
 sensing:
   range: 10              # R_s, m
+  detect: at_vertices    # a target is seen from where a step ends, ||P_T - p_i(K)|| <= R_s
+                         # (ch. 4, def. of detection); along_path also sees it en route
 
 targets:
   static:
@@ -37,6 +39,8 @@ algorithm:
   vertex_set: covering   # every cell meeting M: a Lévy step lands on a gap cell beyond V∩M only rarely
   alpha: 2.0             # p(l) ∝ l^-alpha, 1 < alpha <= 3
   l_min_m: 5.0           # half of R_s: short draws snap to a neighbour vertex on the grid
+  prefer_unvisited: true # redraw steps onto visited vertices: the laws "move to visit unvisited
+                         # vertices" (proofs under eqs. law1, movingr); levy, neighbouring ignore it
   normal_mean_m: 20.0    # grid_normal step length ~ N(20, 10) m
   normal_sd_m: 10.0
 

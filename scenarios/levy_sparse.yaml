@@ -25,6 +25,8 @@ comms:
 
 sensing:
   range: 10              # R_s, m
+  detect: at_vertices    # a target is seen from where a step ends, ||P_T - p_i(K)|| <= R_s
+                         # (ch. 4, def. of detection); along_path also sees it en route
 
 targets:
   static:
@@ -38,6 +40,8 @@ algorithm:
   vertex_set: covering   # every cell meeting M: a Lévy step lands on a gap cell beyond V∩M only rarely
   alpha: 2.0
   l_min_m: 5.0
+  prefer_unvisited: true # redraw steps onto visited vertices: the laws "move to visit unvisited
+                         # vertices" (proofs under eqs. law1, movingr); levy, neighbouring ignore it
 
 stop:
   max_rounds: 8000

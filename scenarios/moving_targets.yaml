@@ -24,6 +24,8 @@ comms:
 
 sensing:
   range: 10              # R_s, m
+  detect: along_path     # ch. 5: a moving target is seen when it falls into the sensing
+                         # sphere, at any moment of the flight
 
 targets:
   moving:
@@ -39,6 +41,8 @@ algorithm:
   vertex_set: covering   # every cell meeting M: a Lévy step lands on a gap cell beyond V∩M only rarely
   alpha: 2.0
   l_min_m: 5.0
+  prefer_unvisited: true # redraw steps onto visited vertices: the laws "move to visit unvisited
+                         # vertices" (proofs under eqs. law1, movingr); levy, neighbouring ignore it
 
 stop:
   max_rounds: 8000

@@ -7,95 +7,10 @@
 
 #include "controllers/coverage.h"
 #include "controllers/lattice.h"
+#include "scenarios/reproduce_text.h"
 
 namespace swarm3d::scenarios::reproduce {
 namespace {
-
-// the normal quantile for the delta method's interval of a ratio
-constexpr double kZ975 = 1.959964;
-
-bool Known(const Stats& s) { return s.n > 0; }
-bool Inside(const Stats& s, double x) { return s.n >= 2 && x >= s.ci95_low && x <= s.ci95_high; }
-bool Overlap(const Stats& a, const Stats& b) {
-  return a.ci95_low <= b.ci95_high && b.ci95_low <= a.ci95_high;
-}
-
-std::string Percent(const Interval& d) {
-  return Fmt(d.mean) + " % [" + Fmt(d.low) + ", " + Fmt(d.high) + "]";
-}
-
-std::string Successes(const RowResult& r) {
-  return std::to_string(r.summary.successes) + "/" + std::to_string(r.summary.trials);
-}
-
-// labels ordered by the mean of the chosen statistic (cases without data last)
-std::vector<const RowResult*> Order(const std::vector<RowResult>& rows, Stats RowResult::*which) {
-  std::vector<const RowResult*> order;
-  for (const auto& r : rows) order.push_back(&r);
-  std::stable_sort(order.begin(), order.end(), [which](const RowResult* a, const RowResult* b) {
-    const Stats& sa = a->*which;
-    const Stats& sb = b->*which;
-    if ((sa.n == 0) != (sb.n == 0)) return sa.n != 0;
-    return sa.mean < sb.mean;
-  });
-  return order;
-}
-
-std::string Join(const std::vector<const RowResult*>& order) {
-  std::string text;
-  for (const RowResult* r : order) text += (text.empty() ? "" : " < ") + r->row.label;
-  return text;
-}
-
-std::string ThesisOrder(const std::vector<RowResult>& rows) {
-  std::vector<const RowResult*> order;
-  for (const auto& r : rows) {
-    if (!std::isnan(r.row.thesis)) order.push_back(&r);
-  }
-  std::stable_sort(order.begin(), order.end(), [](const RowResult* a, const RowResult* b) {
-    return a->row.thesis < b->row.thesis;
-  });
-  return Join(order);
-}
-
-// our order by steps beside the thesis's, and which neighbours in ours the trials do not tell
-// apart (overlapping intervals)
-std::string OrderRemark(const std::vector<RowResult>& rows) {
-  const std::vector<const RowResult*> ours = Order(rows, &RowResult::rounds);
-  const std::string thesis = ThesisOrder(rows);
-  std::string text = "By mean steps ours are " + Join(ours);
-  if (!thesis.empty()) {
-    text += Join(ours) == thesis ? ", the thesis's order. " : "; the thesis has " + thesis + ". ";
-  } else {
-    text += ". ";
-  }
-  std::string ties;
-  for (size_t i = 1; i < ours.size(); ++i) {
-    if (Known(ours[i]->rounds) && Known(ours[i - 1]->rounds) &&
-        Overlap(ours[i]->rounds, ours[i - 1]->rounds)) {
-      ties += (ties.empty() ? "" : ", ") + ours[i - 1]->row.label + " / " + ours[i]->row.label;
-    }
-  }
-  if (!ties.empty()) text += "Neighbours in that order whose intervals overlap: " + ties + ". ";
-  return text;
-}
-
-// each case's mean steps against the thesis's figure, and whether that figure is inside our
-// interval
-std::string VersusThesis(const std::vector<RowResult>& rows) {
-  std::string text;
-  int with = 0, inside = 0;
-  for (const auto& r : rows) {
-    if (std::isnan(r.row.thesis) || !Known(r.rounds)) continue;
-    ++with;
-    inside += Inside(r.rounds, r.row.thesis);
-    text += (text.empty() ? "" : "; ") + r.row.label + " " + Fmt(r.rounds.mean / r.row.thesis, 2) +
-            "× the thesis's " + Fmt(r.row.thesis);
-  }
-  if (with == 0) return "";
-  return "Mean steps against the thesis's: " + text + ". The thesis's figure is inside our 95 % " +
-         "interval for " + std::to_string(inside) + " of " + std::to_string(with) + " cases. ";
-}
 
 // coverage, one spreading rule: against the thesis, the order, where the steps go (the end game),
 // and the grids' vertex ratios against Table comp1's
@@ -165,24 +80,6 @@ std::string CoverageRemark(const std::vector<RowResult>& rows, bool gradient) {
         "by a random walk, which is what the end-game share measures. ";
   }
   return text;
-}
-
-// a search experiment, with the file's own way of stopping: the union of first sightings
-Experiment SearchExperiment(std::string id, std::string title, std::string claim,
-                            std::string extra_key = "stop_correct",
-                            std::string extra_header = "stop correct") {
-  Experiment x;
-  x.id = std::move(id);
-  x.title = std::move(title);
-  x.claim = std::move(claim);
-  // the thesis stops a search when every target has been seen by some sensor (the union), and
-  // counts the steps of the search itself, after the common grid
-  x.rounds_key = "search_steps";
-  x.rounds_header = "search steps (rounds after consensus to the last first sighting)";
-  x.seconds_key = "seconds_to_find_all";
-  x.extra_key = std::move(extra_key);
-  x.extra_header = std::move(extra_header);
-  return x;
 }
 
 Experiment CoverageExperiment(bool gradient) {
@@ -371,142 +268,6 @@ Experiment CommRangeExperiment() {
   return x;
 }
 
-Experiment LevyMethodsExperiment() {
-  Experiment x = SearchExperiment(
-      "levy_methods", "Search methods on sparse static targets (ch. 4 table)",
-      "Mean search time, sparse targets: Lévy 1300, grid Lévy 87, grid normal 125, neighbouring "
-      "300 steps.",
-      "path_length_to_stop_m", "path to stop (m)");
-  x.rows = {{"Lévy", "levy_compare_levy.yaml", {}, 1300, "", kNaN, ""},
-            {"grid Lévy", "levy_compare_grid_levy.yaml", {}, 87, "", kNaN, ""},
-            {"grid normal", "levy_compare_grid_normal.yaml", {}, 125, "", kNaN, ""},
-            {"neighbouring", "levy_compare_neighbouring.yaml", {}, 300, "", kNaN, ""}};
-  x.remark = [](const std::vector<RowResult>& rows) {
-    std::string text = VersusThesis(rows) + OrderRemark(rows);
-    std::string per_step;
-    for (const auto& r : rows) {
-      if (!Known(r.extra) || !Known(r.rounds) || r.rounds.mean <= 0.0) continue;
-      per_step += (per_step.empty() ? "" : ", ") + r.row.label + " " +
-                  Fmt(r.extra.mean / (r.rounds.mean + StatsOf(r.summary, "consensus_rounds").mean));
-    }
-    if (!per_step.empty()) {
-      text += "Metres flown per round, consensus included (path to stop over rounds): " + per_step +
-              ". A continuous Lévy step is one flight of a drawn length, so its steps and "
-              "the grid methods' neighbour moves are different units; the thesis's 1300 suggests "
-              "short unit-scale flights. ";
-    }
-    return text;
-  };
-  return x;
-}
-
-// per vehicle count (or target count), the fastest of the four methods and its margin
-std::string ClusteredRemark(const std::vector<RowResult>& rows) {
-  std::map<double, std::vector<const RowResult*>> by_x;
-  for (const auto& r : rows) by_x[r.row.x].push_back(&r);
-  int wins = 0, clear = 0;
-  std::string text;
-  for (const auto& [x, group] : by_x) {
-    std::vector<const RowResult*> ranked;
-    for (const RowResult* r : group) {
-      if (Known(r->rounds)) ranked.push_back(r);
-    }
-    std::stable_sort(ranked.begin(), ranked.end(), [](const RowResult* a, const RowResult* b) {
-      return a->rounds.mean < b->rounds.mean;
-    });
-    if (ranked.empty()) continue;
-    const RowResult* best = ranked[0];
-    const bool apart = ranked.size() < 2 || !Overlap(ranked[0]->rounds, ranked[1]->rounds);
-    if (best->row.series == "grid Lévy") {
-      ++wins;
-      clear += apart;
-    }
-    text += Fmt(x) + ": " + best->row.series + " " + Fmt(best->rounds.mean) +
-            (ranked.size() > 1 ? " against " + ranked[1]->row.series + " " +
-                                     Fmt(ranked[1]->rounds.mean) + (apart ? "" : " (overlapping)")
-                               : "") +
-            "; ";
-  }
-  return "Fastest method by mean search steps at each point — " + text +
-         "grid Lévy is fastest at " + std::to_string(wins) + " of " + std::to_string(by_x.size()) +
-         " points, " + std::to_string(clear) +
-         " of them with intervals apart from the runner-up's (the thesis: "
-         "grid Lévy fastest at every point, 10 trials each). ";
-}
-
-Experiment ClusteredExperiment(bool by_vehicles) {
-  const std::pair<const char*, const char*> kMethods[] = {{"grid_levy", "grid Lévy"},
-                                                          {"levy", "Lévy"},
-                                                          {"grid_normal", "grid normal"},
-                                                          {"neighbouring", "neighbouring"}};
-  Experiment x =
-      by_vehicles
-          ? SearchExperiment("clustered_vehicles",
-                             "Four methods on 4 clustered targets with 3, 5 and 7 vehicles (ch. 4, "
-                             "Fig. comp10)",
-                             "Grid-based Lévy flight finds four clustered targets faster than the "
-                             "other three methods with 3, 5 and 7 sensors (10 trials each; figures "
-                             "only, no table).")
-          : SearchExperiment("clustered_targets",
-                             "Four methods on 4, 6 and 8 clustered targets with 3 vehicles (ch. 4, "
-                             "Fig. comp11)",
-                             "With three sensors, grid-based Lévy flight finds 4, 6 and 8 "
-                             "clustered targets in the least time of the four methods.");
-  for (const auto& [method, label] : kMethods) {
-    for (int k : by_vehicles ? std::vector<int>{3, 5, 7} : std::vector<int>{4, 6, 8}) {
-      const int vehicles = by_vehicles ? k : 3;
-      const int targets = by_vehicles ? 4 : k;
-      x.rows.push_back(
-          {std::string(label) + ", " + std::to_string(k) + (by_vehicles ? " vehicles" : " targets"),
-           "levy_clustered.yaml",
-           {"algorithm.method=" + std::string(method), "vehicles.count=" + std::to_string(vehicles),
-            "targets.static.count=" + std::to_string(targets)},
-           kNaN,
-           std::string(method) == "grid_levy" ? "fastest" : "",
-           double(k),
-           label});
-    }
-  }
-  x.remark = ClusteredRemark;
-  x.plot = by_vehicles ? "vs_vehicles" : "vs_targets";
-  return x;
-}
-
-Experiment MovingExperiment() {
-  Experiment x = SearchExperiment(
-      "moving", "Moving targets: grid Lévy vs Lévy (ch. 5)",
-      "Two sensors find two moving targets (27 steps in the run shown); grid Lévy beats Lévy.");
-  x.rows = {
-      {"grid Lévy", "moving_targets.yaml", {"algorithm.method=grid_levy"}, 27, "", kNaN, ""},
-      {"Lévy", "moving_targets.yaml", {"algorithm.method=levy"}, kNaN, "slower", kNaN, ""},
-      {"grid Lévy, 2 of 4 fail", "moving_failure.yaml", {}, kNaN, "still finds both", kNaN, ""}};
-  x.remark = [](const std::vector<RowResult>& rows) {
-    std::string text;
-    const Interval d = Difference(rows[1].rounds, rows[0].rounds);
-    if (d.ok) {
-      text += "Grid Lévy takes " + Fmt(d.mean) + " steps [" + Fmt(d.low) + ", " + Fmt(d.high) +
-              "] fewer than Lévy" +
-              (d.low > 0.0 ? " (the interval excludes 0: grid Lévy is faster). "
-                           : (d.high < 0.0 ? " (negative: Lévy is faster). "
-                                           : " (the interval includes 0: not told apart). "));
-    }
-    const Interval ds = Difference(rows[1].seconds, rows[0].seconds);
-    if (ds.ok) {
-      text += "In simulated seconds it saves " + Fmt(ds.mean) + " s [" + Fmt(ds.low) + ", " +
-              Fmt(ds.high) + "]. ";
-    }
-    if (Known(rows[0].rounds)) {
-      text += "The thesis's one shown run took 27 steps; ours spread over " +
-              Fmt(rows[0].rounds.min) + "–" + Fmt(rows[0].rounds.max) + " (median " +
-              Fmt(rows[0].rounds.median) + "). ";
-    }
-    text += "With 2 of 4 vehicles failing both targets were found in " + Successes(rows[2]) +
-            " trials. ";
-    return text;
-  };
-  return x;
-}
-
 Experiment FormationExperiment() {
   Experiment x;
   x.id = "formation";
@@ -548,70 +309,11 @@ Experiment FormationExperiment() {
 
 }  // namespace
 
-std::string Fmt(double x, int digits) {
-  if (std::isnan(x)) return "n/a";
-  char buf[64];
-  if (std::fabs(x) >= 100.0 && digits <= 3) {
-    std::snprintf(buf, sizeof buf, "%.0f", x);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  }
-  return buf;
-}
-
-std::string MeanCi(const Stats& s) {
-  if (s.n == 0) return "n/a";
-  if (s.n < 2) return Fmt(s.mean);
-  return Fmt(s.mean) + " [" + Fmt(s.ci95_low) + ", " + Fmt(s.ci95_high) + "]";
-}
-
-Stats StatsOf(const VariantSummary& v, const std::string& key) {
-  for (const MetricStats& m : v.metrics) {
-    if (m.metric == key) return m.stats;
-  }
-  return {};
-}
-
-Interval Difference(const Stats& a, const Stats& b) {
-  Interval d;
-  if (a.n < 2 || b.n < 2) return d;
-  const double va = a.sd * a.sd / static_cast<double>(a.n);
-  const double vb = b.sd * b.sd / static_cast<double>(b.n);
-  const double se = std::sqrt(va + vb);
-  // Welch–Satterthwaite degrees of freedom (both variances 0: the pooled count)
-  const double df =
-      se == 0.0
-          ? static_cast<double>(a.n + b.n - 2)
-          : (va + vb) * (va + vb) /
-                (va * va / static_cast<double>(a.n - 1) + vb * vb / static_cast<double>(b.n - 1));
-  const double half = StudentTQuantile(0.975, std::max(1.0, df)) * se;
-  d.mean = a.mean - b.mean;
-  d.low = d.mean - half;
-  d.high = d.mean + half;
-  d.ok = true;
-  return d;
-}
-
-Interval PercentShorter(const Stats& a, const Stats& b) {
-  Interval d;
-  if (a.n < 2 || b.n < 2 || a.mean <= 0.0 || b.mean <= 0.0) return d;
-  // r = ā / b̄; var r ≈ r²·(s_a²/(n_a ā²) + s_b²/(n_b b̄²)) (first-order delta method)
-  const double r = a.mean / b.mean;
-  const double rel = a.sd * a.sd / (static_cast<double>(a.n) * a.mean * a.mean) +
-                     b.sd * b.sd / (static_cast<double>(b.n) * b.mean * b.mean);
-  const double half = kZ975 * r * std::sqrt(rel);
-  d.mean = 100.0 * (1.0 - r);
-  d.low = 100.0 * (1.0 - (r + half));
-  d.high = 100.0 * (1.0 - (r - half));
-  d.ok = true;
-  return d;
-}
-
 std::vector<Experiment> Experiments() {
-  return {CoverageExperiment(false), CoverageExperiment(true),  GridSearchExperiment(),
-          SensorsExperiment(),       FailureExperiment(),       CommRangeExperiment(),
-          LevyMethodsExperiment(),   ClusteredExperiment(true), ClusteredExperiment(false),
-          MovingExperiment(),        FormationExperiment()};
+  return {CoverageExperiment(false),  CoverageExperiment(true), GridSearchExperiment(),
+          SensorsExperiment(),        FailureExperiment(),      CommRangeExperiment(),
+          LevyMethodsExperiment(),    LevyReadingsExperiment(), ClusteredExperiment(true),
+          ClusteredExperiment(false), MovingExperiment(),       FormationExperiment()};
 }
 
 }  // namespace swarm3d::scenarios::reproduce

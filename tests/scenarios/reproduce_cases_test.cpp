@@ -128,5 +128,30 @@ TEST(ReproduceRemarkTest, GradientCoverageJudgesTheStepGoalForTheTruncatedOctahe
   EXPECT_NE(x.remark(rows).find("30 % loss: full in 20/20"), std::string::npos) << x.remark(rows);
 }
 
+TEST(ReproduceRemarkTest, LevyReadingsCompareEachReadingWithItsMethodsScenarioReading) {
+  const auto all = Experiments();
+  const Experiment& x = Find(all, "levy_readings");
+  ASSERT_EQ(x.rows.size(), 11u);
+  // the scenarios' reading first in each family, with nothing overridden
+  EXPECT_TRUE(x.rows[0].sets.empty());
+  EXPECT_TRUE(x.rows[6].sets.empty());
+  EXPECT_TRUE(x.rows[8].sets.empty());
+  std::vector<RowResult> rows;
+  for (const Row& row : x.rows) rows.push_back(Measured(row, "search_steps", Around(200, 1, 50)));
+  rows[2] = Measured(x.rows[2], "search_steps", Around(150, 1, 50));   // along path: 50 fewer
+  rows[9] = Measured(x.rows[9], "search_steps", Around(1250, 1, 50));  // l_min 1 m
+  const std::string text = x.remark(rows);
+  EXPECT_NE(text.find("grid Lévy: along path, prefers unvisited -50 steps ["), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("grid Lévy: α 1.2 +0 steps"), std::string::npos) << text;
+  EXPECT_NE(text.find("Lévy: l_min 1 m comes nearest the thesis's 1300 steps, at 1250"),
+            std::string::npos)
+      << text;
+  // a reading no different from its base is said to be not told apart
+  EXPECT_NE(text.find("grid normal: any vertex +0 steps [-0.567, 0.567], not told apart"),
+            std::string::npos)
+      << text;
+}
+
 }  // namespace
 }  // namespace swarm3d::scenarios::reproduce
