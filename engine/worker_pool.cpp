@@ -10,21 +10,27 @@
 
 namespace swarm3d::engine {
 
-/// The job the workers share: published by bumping `generation`, finished when `pending` is 0.
-/// Between two ticks a worker spins briefly before it sleeps, since the next job usually comes
+/// The job the workers share: published by bumping `generation`. Its chunks are claimed from
+/// `next` by whichever thread comes first, the calling one included, and the job is done when
+/// `done` reaches the chunk count: a worker the scheduler has not run yet (frames rasterizing on
+/// the other core, a busy machine) delays nothing, since the caller takes its chunk. Which thread
+/// runs a chunk never changes what the chunk computes, so the bits stay the same.
+/// Between two jobs a worker spins briefly before it sleeps, since the next job usually comes
 /// within a fraction of a millisecond and a wake-up from sleep costs tens of microseconds.
 struct WorkerPool::Shared {
   std::mutex mutex;
   std::condition_variable wake;
   std::atomic<uint64_t> generation{0};
-  std::atomic<unsigned> pending{0};
+  std::atomic<unsigned> next{0};  ///< the next chunk to claim (≥ chunks: none left)
+  std::atomic<unsigned> done{0};  ///< chunks finished
   bool stop = false;
+  unsigned chunks = 0;  ///< one per thread; set before the workers start, then only read
   size_t n = 0;
   const std::function<void(unsigned, size_t, size_t)>* body = nullptr;
   std::vector<std::exception_ptr> errors;  ///< per chunk
   std::vector<std::thread> workers;
 
-  void RunChunk(unsigned chunk, unsigned chunks) {
+  void RunChunk(unsigned chunk) {
     const size_t begin = n * chunk / chunks, end = n * (chunk + 1) / chunks;
     try {
       (*body)(chunk, begin, end);
@@ -33,14 +39,25 @@ struct WorkerPool::Shared {
     }
   }
 
-  void Work(unsigned chunk, unsigned chunks) {
+  /// Runs chunks until none is left to claim. A claim made after the job's chunks ran out finds
+  /// `next` ≥ chunks; `next` is reset only once every chunk is done, so a late claim is either
+  /// refused or a chunk of the next job, published before the reset.
+  void Claim() {
+    for (;;) {
+      const unsigned chunk = next.fetch_add(1, std::memory_order_acq_rel);
+      if (chunk >= chunks) return;
+      RunChunk(chunk);
+      done.fetch_add(1, std::memory_order_acq_rel);
+    }
+  }
+
+  void Work() {
     uint64_t seen = 0;
     while (true) {
       // spin for a while, then sleep until the next job or the stop
-      const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+      const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
       while (generation.load(std::memory_order_acquire) == seen &&
              std::chrono::steady_clock::now() < spin_until) {
-        std::this_thread::yield();
       }
       if (generation.load(std::memory_order_acquire) == seen) {
         std::unique_lock<std::mutex> lock(mutex);
@@ -48,8 +65,7 @@ struct WorkerPool::Shared {
         if (stop) return;
       }
       seen = generation.load(std::memory_order_acquire);
-      RunChunk(chunk, chunks);
-      pending.fetch_sub(1, std::memory_order_acq_rel);
+      Claim();
     }
   }
 };
@@ -58,8 +74,9 @@ WorkerPool::WorkerPool(unsigned threads) : threads_(threads < 1 ? 1 : threads) {
   if (threads_ == 1) return;
   shared_ = std::make_unique<Shared>();
   shared_->errors.resize(threads_);
+  shared_->chunks = threads_;
   for (unsigned t = 1; t < threads_; ++t) {
-    shared_->workers.emplace_back([s = shared_.get(), t, n = threads_] { s->Work(t, n); });
+    shared_->workers.emplace_back([s = shared_.get()] { s->Work(); });
   }
 }
 
@@ -94,12 +111,14 @@ unsigned WorkerPool::ForRanges(size_t n, const std::function<void(unsigned, size
     s.n = n;
     s.body = &body;
     for (auto& e : s.errors) e = nullptr;
-    s.pending.store(threads_ - 1, std::memory_order_relaxed);
+    s.done.store(0, std::memory_order_relaxed);
+    s.next.store(0, std::memory_order_release);
     s.generation.fetch_add(1, std::memory_order_release);
   }
   s.wake.notify_all();
-  s.RunChunk(0, threads_);
-  while (s.pending.load(std::memory_order_acquire) != 0) std::this_thread::yield();
+  s.Claim();
+  // only chunks a worker is running remain
+  while (s.done.load(std::memory_order_acquire) != threads_) std::this_thread::yield();
   for (const auto& e : s.errors) {
     if (e) std::rethrow_exception(e);
   }

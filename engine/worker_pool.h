@@ -26,8 +26,8 @@ class WorkerPool {
   /// Threads that run a For, the calling one included.
   unsigned threads() const { return threads_; }
 
-  /// Calls body(i) for every i in [0, n), one contiguous chunk per thread (the calling thread
-  /// takes the first); returns when all are done. Loops shorter than min_parallel run on the
+  /// Calls body(i) for every i in [0, n), one contiguous chunk per thread (claimed by whichever
+  /// thread is free first, the calling one included); returns when all are done. Loops shorter than min_parallel run on the
   /// calling thread. If bodies throw, rethrows the exception of the lowest chunk that threw.
   void For(size_t n, const std::function<void(size_t)>& body, size_t min_parallel = 32);
 

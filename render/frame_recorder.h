@@ -1,6 +1,7 @@
 // Records the PNG frame sequence of a run: renders snapshots offscreen (OSMesa) and writes
-// frame_000001.png, ... off the simulation thread. Only constructed when frames are requested,
-// so runs without --frames make no GL context.
+// frame_000001.png, ... off the simulation thread (a render thread draws copies of the snapshots
+// in order, a writer thread encodes them). Only constructed when frames are requested, so runs
+// without --frames make no GL context.
 #pragma once
 
 #include <memory>
@@ -23,7 +24,8 @@ class FrameRecorder {
   FrameRecorder(const FrameRecorder&) = delete;
   FrameRecorder& operator=(const FrameRecorder&) = delete;
 
-  /// Renders one frame of the snapshot with the algorithm's overlay and queues it for writing.
+  /// Queues a copy of the snapshot and the algorithm's overlay to be drawn and written (blocks
+  /// while two are waiting); throws the render thread's first error.
   void Capture(const engine::Snapshot& snapshot, const engine::Overlay& overlay);
   /// Waits for every queued frame to be written; throws on a write error. Returns frames written.
   int Finish();

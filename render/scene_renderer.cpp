@@ -19,7 +19,7 @@ constexpr int kLineFloats = 7;    // x y z r g b a
 constexpr int kSphereFloats = 8;  // x y z radius r g b a
 constexpr int kMeshFloats = 10;   // x y z scale yaw pitch r g b a
 
-// sphere shading modes of the impostor program (kSphereFs)
+// sphere shading modes of the impostor programs (shaders::SphereFragmentSource)
 constexpr int kSolid = 0;
 constexpr int kShell = 1;
 constexpr int kDisc = 2;
@@ -104,7 +104,7 @@ Rgb StyleColour(engine::OverlayPoint::Style style) { return LookOf(style).colour
 
 struct SceneRenderer::Programs {
   unsigned lines = 0;
-  unsigned spheres = 0;
+  std::array<unsigned, 4> spheres{};  ///< by mode: kSolid, kShell, kDisc, kRing
   unsigned meshes = 0;
 };
 
@@ -185,7 +185,11 @@ SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
   auv_vertices_ = auv.VertexCount();
 
   programs_->lines = LinkProgram(gl_, shaders::kLineVs, shaders::kLineFs, "lines");
-  programs_->spheres = LinkProgram(gl_, shaders::kSphereVs, shaders::kSphereFs, "spheres");
+  for (int mode = 0; mode < 4; ++mode) {
+    const std::string fs = shaders::SphereFragmentSource(mode);
+    programs_->spheres[static_cast<size_t>(mode)] =
+        LinkProgram(gl_, shaders::kSphereVs, fs.c_str(), "spheres");
+  }
   programs_->meshes = LinkProgram(gl_, shaders::kMeshVs, shaders::kMeshFs, "meshes");
 
   Buffers& b = *buffers_;
@@ -274,7 +278,7 @@ SceneRenderer::~SceneRenderer() {
   gl_.DeleteVertexArrays(4, vaos);
   gl_.DeleteBuffers(6, vbos);
   gl_.DeleteProgram(programs_->lines);
-  gl_.DeleteProgram(programs_->spheres);
+  for (unsigned program : programs_->spheres) gl_.DeleteProgram(program);
   gl_.DeleteProgram(programs_->meshes);
   if (msaa_fbo_ != 0) gl_.DeleteFramebuffers(1, &msaa_fbo_);
   const unsigned rbs[] = {msaa_colour_, msaa_depth_};
@@ -296,9 +300,9 @@ void SceneRenderer::DrawSpheres(const std::vector<float>& instances, int mode) {
   if (instances.empty()) return;
   // far-off markers keep a size at which they can be seen; a ring needs room for its hole
   const float min_px = mode == kShell ? 0.0f : mode == kRing ? 5.0f : 1.6f;
-  gl_.UseProgram(programs_->spheres);
-  gl_.Uniform1i(gl_.GetUniformLocation(programs_->spheres, "u_mode"), mode);
-  gl_.Uniform1f(gl_.GetUniformLocation(programs_->spheres, "u_min_px"), min_px);
+  const unsigned program = programs_->spheres[static_cast<size_t>(mode)];
+  gl_.UseProgram(program);
+  gl_.Uniform1f(gl_.GetUniformLocation(program, "u_min_px"), min_px);
   gl_.BindVertexArray(buffers_->sphere_vao);
   gl_.BindBuffer(GL_ARRAY_BUFFER, buffers_->sphere_vbo);
   gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
@@ -351,19 +355,21 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
       view(0, 0) * kLightDir.x + view(0, 1) * kLightDir.y + view(0, 2) * kLightDir.z,
       view(1, 0) * kLightDir.x + view(1, 1) * kLightDir.y + view(1, 2) * kLightDir.z,
       view(2, 0) * kLightDir.x + view(2, 1) * kLightDir.y + view(2, 2) * kLightDir.z};
-  for (unsigned program : {programs_->lines, programs_->spheres, programs_->meshes}) {
+  const Mat4 projection = ProjectionMatrix(camera, static_cast<double>(width) / height);
+  for (unsigned program : {programs_->lines, programs_->meshes}) {
     gl_.UseProgram(program);
     SetMatrix(gl_, program, "u_view_proj", view_proj);
   }
-  gl_.UseProgram(programs_->spheres);
-  SetVec3(gl_, programs_->spheres, "u_cam_right", cam_right);
-  SetVec3(gl_, programs_->spheres, "u_cam_up", cam_up);
-  SetVec3(gl_, programs_->spheres, "u_light_view", light_view);
-  const Mat4 projection = ProjectionMatrix(camera, static_cast<double>(width) / height);
-  gl_.Uniform1f(gl_.GetUniformLocation(programs_->spheres, "u_proj_y"),
-                static_cast<float>(projection(1, 1)));
-  gl_.Uniform1f(gl_.GetUniformLocation(programs_->spheres, "u_viewport_h"),
-                static_cast<float>(height));
+  for (unsigned program : programs_->spheres) {
+    gl_.UseProgram(program);
+    SetMatrix(gl_, program, "u_view_proj", view_proj);
+    SetVec3(gl_, program, "u_cam_right", cam_right);
+    SetVec3(gl_, program, "u_cam_up", cam_up);
+    SetVec3(gl_, program, "u_light_view", light_view);
+    gl_.Uniform1f(gl_.GetUniformLocation(program, "u_proj_y"),
+                  static_cast<float>(projection(1, 1)));
+    gl_.Uniform1f(gl_.GetUniformLocation(program, "u_viewport_h"), static_cast<float>(height));
+  }
   gl_.UseProgram(programs_->meshes);
   SetVec3(gl_, programs_->meshes, "u_light", kLightDir);
 
@@ -475,11 +481,27 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
     }
   }
   if (spec.show_links && snapshot.links.size() <= kMaxLinks) {
-    // dense graphs fade so they do not veil the swarm
-    const double links = std::max<double>(1.0, static_cast<double>(snapshot.links.size()));
-    const auto link_alpha = static_cast<float>(0.30 * std::min(1.0, std::sqrt(150.0 / links)));
-    for (const auto& [i, j] : snapshot.links) {
+    // the links drawn: all of them, or the shortest kShortestLinks (by squared length, then by
+    // index), drawn in index order so the blend is the same whatever the selection's order
+    std::vector<std::pair<double, size_t>>& order = link_order_;
+    order.clear();
+    for (size_t k = 0; k < snapshot.links.size(); ++k) {
+      const auto [i, j] = snapshot.links[k];
       if (i >= snapshot.vehicles.size() || j >= snapshot.vehicles.size()) continue;
+      const Vec3 d = snapshot.vehicles[i].pose.position_m - snapshot.vehicles[j].pose.position_m;
+      order.emplace_back(engine::SquaredNorm(d), k);
+    }
+    if (order.size() > kShortestLinks) {
+      std::nth_element(order.begin(), order.begin() + kShortestLinks, order.end());
+      order.resize(kShortestLinks);
+      std::sort(order.begin(), order.end(),
+                [](const auto& a, const auto& b) { return a.second < b.second; });
+    }
+    // dense graphs fade so they do not veil the swarm
+    const double links = std::max<double>(1.0, static_cast<double>(order.size()));
+    const auto link_alpha = static_cast<float>(0.30 * std::min(1.0, std::sqrt(150.0 / links)));
+    for (const auto& entry : order) {
+      const auto [i, j] = snapshot.links[entry.second];
       AddLine(faded, snapshot.vehicles[i].pose.position_m, snapshot.vehicles[j].pose.position_m,
               palette::kLink, link_alpha, link_alpha);
     }

@@ -6,6 +6,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/overlay.h"
@@ -60,6 +61,10 @@ class SceneRenderer {
   /// Communication links are drawn only up to this many: beyond, each line fades below 3 %
   /// opacity and the layer costs several times the swarm itself.
   static constexpr size_t kMaxLinks = 20000;
+  /// A denser graph draws only its this many shortest links (ties by index): the neighbourhood
+  /// structure, where thousands of crossing lines would only veil the frame and cost a third of
+  /// it (the coverage demo's R_c links almost every pair of its 121 vehicles: ~5 000 links).
+  static constexpr size_t kShortestLinks = 2000;
 
   /// Compiles the shaders and loads the UAV and AUV meshes from the assets folder; throws
   /// std::runtime_error naming a missing asset or a GL failure.
@@ -94,6 +99,7 @@ class SceneRenderer {
   std::unique_ptr<Buffers> buffers_;
   // per-frame vertex and instance streams, kept so frames reuse their capacity
   std::vector<float> lines_, discs_, rings_, solids_, mesh_instances_, faded_, shells_;
+  std::vector<std::pair<double, size_t>> link_order_;
 };
 
 /// World size of a vehicle marker (half its drawn length) for this snapshot, in metres: the

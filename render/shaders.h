@@ -2,6 +2,8 @@
 // lines, camera-facing quads shaded as spheres, shells, discs or rings, and instanced meshes.
 #pragma once
 
+#include <string>
+
 #include "render/osmesa_context.h"
 
 namespace swarm3d::render {
@@ -50,35 +52,41 @@ void main() {
 }
 )";
 
-inline constexpr const char* kSphereFs = R"(#version 330 core
+// one program per shading mode (MODE defined ahead of this text, see SphereFragmentSource):
+// llvmpipe runs every side of a branch on a uniform, so a single program paid for all four
+inline constexpr const char* kSphereFsBody = R"(
 in vec2 v_uv;
 in vec4 v_colour;
-uniform int u_mode;
 uniform vec3 u_light_view;
 out vec4 o_colour;
 void main() {
   float r = length(v_uv);
   if (r > 1.0) discard;
   float edge = 1.0 - smoothstep(1.0 - min(fwidth(r), 0.5), 1.0, r);
+#if MODE == 0
   vec3 n = vec3(v_uv, sqrt(max(0.0, 1.0 - r * r)));
-  if (u_mode == 0) {
-    float diffuse = max(dot(n, u_light_view), 0.0);
-    float spec = pow(max(dot(reflect(-u_light_view, n), vec3(0.0, 0.0, 1.0)), 0.0), 24.0);
-    o_colour = vec4(v_colour.rgb * (0.30 + 0.75 * diffuse) + vec3(0.22 * spec), v_colour.a * edge);
-  } else if (u_mode == 1) {
-    float rim = 1.0 - n.z;
-    o_colour = vec4(v_colour.rgb, v_colour.a * (0.30 + 0.70 * rim * rim) * edge);
-  } else if (u_mode == 2) {
-    float ring = smoothstep(0.62, 0.78, r);
-    o_colour = vec4(mix(v_colour.rgb, v_colour.rgb * 0.35, ring), v_colour.a * edge);
-  } else {
-    // a ring: hollow inside (a vehicle shows through), a dark rim outside for contrast
-    float inner = smoothstep(0.74 - min(fwidth(r), 0.2), 0.74, r);
-    float rim = smoothstep(0.90, 0.95, r);
-    o_colour = vec4(mix(v_colour.rgb, v_colour.rgb * 0.25, rim), v_colour.a * edge * inner);
-  }
+  float diffuse = max(dot(n, u_light_view), 0.0);
+  float spec = pow(max(dot(reflect(-u_light_view, n), vec3(0.0, 0.0, 1.0)), 0.0), 24.0);
+  o_colour = vec4(v_colour.rgb * (0.30 + 0.75 * diffuse) + vec3(0.22 * spec), v_colour.a * edge);
+#elif MODE == 1
+  float rim = 1.0 - sqrt(max(0.0, 1.0 - r * r));
+  o_colour = vec4(v_colour.rgb, v_colour.a * (0.30 + 0.70 * rim * rim) * edge);
+#elif MODE == 2
+  float ring = smoothstep(0.62, 0.78, r);
+  o_colour = vec4(mix(v_colour.rgb, v_colour.rgb * 0.35, ring), v_colour.a * edge);
+#else
+  // a ring: hollow inside (a vehicle shows through), a dark rim outside for contrast
+  float inner = smoothstep(0.74 - min(fwidth(r), 0.2), 0.74, r);
+  float rim = smoothstep(0.90, 0.95, r);
+  o_colour = vec4(mix(v_colour.rgb, v_colour.rgb * 0.25, rim), v_colour.a * edge * inner);
+#endif
 }
 )";
+
+/// The impostor fragment shader of one mode: 0 solid, 1 shell, 2 disc, 3 ring.
+inline std::string SphereFragmentSource(int mode) {
+  return "#version 330 core\n#define MODE " + std::to_string(mode) + "\n" + kSphereFsBody;
+}
 
 // eq. 2: the nose (model +x) points along c = (cosθ cosψ, cosθ sinψ, −sinθ), so the model is
 // turned by R = Rz(ψ)·Ry(θ), Ry taking x to (cosθ, 0, −sinθ) (positive pitch is nose down)

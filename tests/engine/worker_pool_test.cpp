@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -58,12 +59,28 @@ TEST(WorkerPool, LongLoopsUseTheWorkersShortOnesStayOnTheCaller) {
   });
   EXPECT_EQ(seen, std::set<std::thread::id>{caller});
   seen.clear();
+  // the caller claims a chunk first and takes the other too if the worker is not yet running;
+  // a chunk that lasts 50 ms leaves the woken worker ample time to claim its own
   pool.For(1000, [&](size_t) {
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
     std::lock_guard<std::mutex> lock(mutex);
     seen.insert(std::this_thread::get_id());
   });
   EXPECT_EQ(seen.size(), 2u);
   EXPECT_TRUE(seen.count(caller));
+}
+
+TEST(WorkerPool, EveryIndexRunsOnceWhicheverThreadClaimsItsChunk) {
+  // loops of every length back to back: a worker that wakes late claims nothing twice and
+  // nothing of a finished loop
+  WorkerPool pool(3);
+  std::vector<std::atomic<int>> runs(700);
+  for (size_t n = 30; n < runs.size(); n += 7) {
+    for (auto& r : runs) r.store(0);
+    pool.For(n, [&](size_t i) { runs[i].fetch_add(1); });
+    for (size_t i = 0; i < runs.size(); ++i)
+      ASSERT_EQ(runs[i].load(), i < n ? 1 : 0) << n << " " << i;
+  }
 }
 
 TEST(WorkerPool, ManyLoopsInARow) {

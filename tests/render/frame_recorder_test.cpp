@@ -1,5 +1,5 @@
 // The frame recorder end to end: numbered PNGs of the scenario's size, written off-thread,
-// stale frames cleared, and the text overlay present.
+// stale frames cleared, and the text overlay present; the render thread's errors and its stop.
 #include "render/frame_recorder.h"
 
 #include <gtest/gtest.h>
@@ -76,6 +76,37 @@ TEST(FrameRecorderTest, UncreatableFolderIsAClearError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/tmp/swarm3d_not_a_dir/frames"), std::string::npos);
   }
+}
+
+TEST(FrameRecorderTest, AContextTheRenderThreadCannotMakeIsTheConstructorsError) {
+  const auto dir = std::filesystem::temp_directory_path() / "swarm3d_frames_bad_size_test";
+  RenderSpec spec;
+  spec.width = 10;  // OSMesa refuses a buffer this tall
+  spec.height = 100000;
+  EXPECT_THROW(FrameRecorder(spec, dir.string(), "x"), std::runtime_error);
+}
+
+TEST(FrameRecorderTest, ARecorderDroppedBeforeFinishStopsAndKeepsOnlyWholeFrames) {
+  const auto dir = std::filesystem::temp_directory_path() / "swarm3d_frames_dropped_test";
+  std::filesystem::remove_all(dir);
+  RenderSpec spec;
+  spec.width = 160;
+  spec.height = 90;
+  const engine::Snapshot s = SmallScene();
+  {
+    FrameRecorder recorder(spec, dir.string(), "dropped");
+    for (int k = 0; k < 6; ++k) recorder.Capture(s, {});
+  }  // no Finish: the queued frames are dropped, the threads joined
+  // whatever was written is a whole frame, numbered from 1 without gaps
+  int written = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    (void)entry;
+    ++written;
+  }
+  for (int k = 1; k <= written; ++k) {
+    EXPECT_EQ(ReadPng((dir / FrameFileName(k)).string()).width, 160) << k;
+  }
+  EXPECT_LE(written, 6);
 }
 
 }  // namespace

@@ -290,6 +290,32 @@ TEST_F(SceneRendererTest, LinksDrawnUpToTheirCap) {
   EXPECT_FALSE(Near(Render(), x, y, lit));
 }
 
+TEST_F(SceneRendererTest, ADenseGraphDrawsItsShortestLinks) {
+  // vehicles 0–1 a short link; 2–3 a long one across the floor
+  engine::VehicleState v;
+  v.pose.position_m = {8.0, 7.0, 8.0};
+  snapshot_.vehicles.push_back(v);
+  v.pose.position_m = {0.5, 1.5, 1.0};
+  snapshot_.vehicles.push_back(v);
+  v.pose.position_m = {9.5, 1.5, 1.0};
+  snapshot_.vehicles.push_back(v);
+  int sx = 0, sy = 0, lx = 0, ly = 0;
+  Project({5.5, 6.5, 8.0}, sx, sy);
+  Project({5.5, 1.5, 1.0}, lx, ly);  // between the floor grid's lines
+  // one link fades to a few percent: anything but the background is the link
+  auto lit = [](Rgb8 c) { return !IsBackground(c); };
+  // under the limit every link is drawn; one short link more and the long one is dropped
+  snapshot_.links.assign(SceneRenderer::kShortestLinks - 1, {0, 1});
+  snapshot_.links.push_back({2, 3});
+  const Image all = Render();
+  EXPECT_TRUE(Near(all, sx, sy, lit));
+  EXPECT_TRUE(Near(all, lx, ly, lit));
+  snapshot_.links.insert(snapshot_.links.begin(), {0, 1});
+  const Image shortest = Render();
+  EXPECT_TRUE(Near(shortest, sx, sy, lit));
+  EXPECT_FALSE(Near(shortest, lx, ly, lit));
+}
+
 TEST_F(SceneRendererTest, ThousandsOfVehiclesUseImpostorsAtTheSamePlaces) {
   // the extra vehicles sit far below the probed one, on the floor
   for (size_t i = 0; i < SceneRenderer::kMaxMeshVehicles; ++i) {
