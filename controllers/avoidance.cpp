@@ -26,6 +26,8 @@ constexpr double kUnchanged_m_s = 1e-9;
 constexpr double kHoverSlack = 0.5;
 // share of the wanted speed turned to the right of a vehicle on the wanted path
 constexpr double kRightOfWay = 0.5;
+// a side step left shorter than this (squared, of a unit step) by the walls is blocked
+constexpr double kBlockedStep = 0.01;
 // a vehicle is in the way when it flies at least this share of v_max, and not within
 // acos(kSameWayCos) of this one's direction (oncoming or crossing, not overtaken)
 constexpr double kOncomingFloor = 0.1;
@@ -91,19 +93,78 @@ Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred, const Ve
     if (ahead_m + combined_m >= goal_distance_m) continue;
     const Vec3 other_velocity = velocity_m_s + s.relative_velocity_m_s;
     const double other_speed = Norm(other_velocity);
-    if (other_speed < kOncomingFloor * profile_.v_max_m_s) {
+    const bool standing = other_speed < kOncomingFloor * profile_.v_max_m_s;
+    if (standing) {
       if (!stopped) continue;
     } else if (Dot(other_velocity, along) > kSameWayCos * other_speed) {
       continue;
     }
     if (Norm(p - along * ahead_m) >= combined_m) continue;
-    // to the right with z up; climbing or diving straight, to the right of +x
-    Vec3 right = Cross(along, Vec3{0, 0, 1});
-    if (SquaredNorm(right) < 1e-6) right = Cross(along, Vec3{1, 0, 0});
-    right = engine::Normalized(right);
-    bias += right * (kRightOfWay * speed);
+    bias += SideStep(o, along, p, combined_m, standing) * (kRightOfWay * speed);
   }
   return preferred + bias;
+}
+
+Vec3 Avoidance::SideStep(const Observation& o, const Vec3& along, const Vec3& other_m,
+                         double combined_m, bool standing) const {
+  // to the right with z up; climbing or diving straight, to the right of +x
+  Vec3 right = Cross(along, Vec3{0, 0, 1});
+  if (SquaredNorm(right) < 1e-6) right = Cross(along, Vec3{1, 0, 0});
+  right = engine::Normalized(right);
+  // how far the walls let the vehicle move along unit direction d, m
+  const auto room_along = [&](const Vec3& d) {
+    double room_m = std::numeric_limits<double>::infinity();
+    for (const engine::WallSighting& w : o.walls) {
+      const double toward = -Dot(d, w.inward_normal);
+      if (toward <= 1e-12) continue;
+      const double free_m = std::max(0.0, w.distance_m - profile_.radius_m - WallClearance());
+      room_m = std::min(room_m, free_m / toward);
+    }
+    return room_m;
+  };
+  if (standing) {
+    // a vehicle holding its station does not reciprocate: of the sideways directions (across
+    // the path: away from the other, and the eight of right and up), the one that clears it in
+    // the shortest step the walls have room for. It is the side ORCA's geometry already steers
+    // to when nothing walls it off (a rule that fought it held a vehicle at a standstill on the
+    // floor of the region); at the edge of two walls it is the way out along one of them
+    const Vec3 off = other_m - along * Dot(other_m, along);  // the other's offset from the path
+    const Vec3 up = Cross(right, along);
+    const double k = std::sqrt(0.5);
+    const Vec3 candidates[9] = {off * -1.0,       right,           -right,
+                                up,               -up,             (right + up) * k,
+                                (right - up) * k, (up - right) * k, (right + up) * -k};
+    Vec3 best;
+    double best_step_m = std::numeric_limits<double>::infinity();
+    for (const Vec3& c : candidates) {
+      if (SquaredNorm(c) < 1e-12) continue;
+      const Vec3 d = engine::Normalized(c);
+      // the step x along d after which the other is combined_m off the path:
+      // |x·d − off|² = combined², the larger root
+      const double b = Dot(d, off);
+      const double step_m =
+          b + std::sqrt(std::max(0.0, b * b - SquaredNorm(off) + combined_m * combined_m));
+      if (step_m < best_step_m - 1e-9 && step_m <= room_along(d)) {
+        best_step_m = step_m;
+        best = d;
+      }
+    }
+    return best;
+  }
+  // two moving vehicles both take their right, so they part. A step into a wall nearer than the
+  // pass needs cannot be flown (the wall's plane holds the vehicle where it leads): the step keeps
+  // its part along such walls, or, with none left, goes left
+  const auto along_walls = [&](Vec3 step) {
+    for (const engine::WallSighting& w : o.walls) {
+      if (w.distance_m - profile_.radius_m - WallClearance() >= combined_m) continue;
+      const double into = -Dot(step, w.inward_normal);
+      if (into > 0.0) step += w.inward_normal * into;
+    }
+    return step;
+  };
+  Vec3 step = along_walls(right);
+  if (SquaredNorm(step) < kBlockedStep) step = along_walls(-right);
+  return SquaredNorm(step) < kBlockedStep ? Vec3{} : engine::Normalized(step);
 }
 
 size_t Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) const {

@@ -57,6 +57,12 @@ class Avoidance {
   /// head-on symmetry).
   engine::Vec3 RightOfWay(const Observation& observation, const engine::Vec3& preferred,
                           const engine::Vec3& velocity_m_s, double goal_distance_m) const;
+  /// The unit direction of the step past a vehicle at other_m (relative) on the path `along`
+  /// (combined_m: the centre distance kept from it). Past a moving one, to the right, along the
+  /// walls too near to step into; past a standing one, the sideways direction that clears it in
+  /// the shortest step the walls leave room for. Zero when there is none.
+  engine::Vec3 SideStep(const Observation& observation, const engine::Vec3& along,
+                        const engine::Vec3& other_m, double combined_m, bool standing) const;
   /// The ORCA half-spaces of every wall and vehicle sighted: first the hard ones (walls, and
   /// vehicles already within the keep-out distance), whose count it returns.
   size_t BuildPlanes(const Observation& observation, const engine::Vec3& velocity_m_s) const;

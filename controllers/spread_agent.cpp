@@ -229,12 +229,20 @@ Vec3 SpreadAgent::Reachable(const Vec3& p) const {
 }
 
 void SpreadAgent::TakeStation(const Observation& o, SpreadMessage& out) {
-  // a new point drops the old station; the senders about the same point say which are taken
-  if (Distance(base_m_, station_base_m_) > kSamePoint_m) station_ = kNoStation;
+  // the senders about the same point say which stations are taken. A message names the point
+  // its sender held last round. Once the grid is agreed, points stay put: a sender about this
+  // round's point shares it, and a new point drops the old station. While the grids still move,
+  // every point shifts with them (by metres a round early on), so the holders of a point are
+  // the senders about the point this vehicle held last round, and the stations held there
+  // carry over: judged on this round's point, two holders of one point each missed the other,
+  // took the same station and stood side by side short of it for the round's timeout
+  const bool shifting = stage_ == SpreadStage::kConsensus && station_ != kNoStation;
+  const Vec3 shared_m = shifting ? station_base_m_ : base_m_;
+  if (!shifting && Distance(base_m_, station_base_m_) > kSamePoint_m) station_ = kNoStation;
   std::vector<StationClaim> others;
   for (const Message& m : o.inbox) {
     const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
-    if (p != nullptr && Distance(p->base_m, base_m_) <= kSamePoint_m) {
+    if (p != nullptr && Distance(p->base_m, shared_m) <= kSamePoint_m) {
       others.push_back({m.from.value, p->station});
     }
   }

@@ -232,6 +232,25 @@ TEST_P(EncounterTest, BoxedInACorner) {
   EXPECT_EQ(o.wall_contacts, 0u) << GetParam();
 }
 
+TEST_P(EncounterTest, ClimbingAnEdgePastAVehicleHoldingItsStation) {
+  // the edge of two walls, as intruders.yaml trial 15 met it: vertices beyond both walls are held
+  // on the edge, so a vehicle climbing it to its own meets one holding a station there, a little
+  // off its path and toward the region. Its right, nearly into a wall, could not be flown: it
+  // stood below for the round's timeout. It must pass without touching either
+  if (profile().v_min_m_s > 0.0) GTEST_SKIP() << "a vehicle that cannot stop does not hold an edge";
+  const Box region{{0, 0, 0}, {56, 56, 56}};
+  // (the quadrotor's geometry there, scaled by radius and safety distance)
+  const double r = profile().radius_m;
+  const double safety_m = 2.0 * r + engine::AvoidanceConfig{}.separation_margin_m;
+  const Vec3 start{r * 2.3, r * 2.37, 36.56};
+  const Vec3 holder = start + Vec3{0.31, 0.12, 0.84} * (safety_m / 0.9);
+  const Vec3 goal{r * 2.67, r * 2.67, 55.2};
+  const Outcome o = Fly(GetParam(), {{start, goal}, {holder, holder}}, 60.0, region);
+  ExpectSafe(o);
+  EXPECT_EQ(o.wall_contacts, 0u) << GetParam();
+  EXPECT_LT(o.final_distance_m[0], reach_m()) << GetParam();
+}
+
 INSTANTIATE_TEST_SUITE_P(Profiles, EncounterTest,
                          ::testing::Values("quadrotor", "fixed_wing", "hovering_auv", "torpedo_auv"),
                          [](const auto& p) { return p.param; });
