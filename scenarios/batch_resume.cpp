@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include "scenarios/output.h"
+#include "scenarios/output_dir.h"
+#include "scenarios/plot.h"
 
 namespace swarm3d::scenarios {
 namespace {
@@ -195,6 +197,43 @@ ResumeState ReadResumableBatch(const fs::path& dir, const BatchSpec& spec,
                              " trials, batch.json says " + std::to_string(m.trials_done));
   }
   return state;
+}
+
+void WriteBatchFolder(const std::filesystem::path& dir, const BatchResult& result,
+                      const BatchManifest& manifest, bool plot) {
+  StagedOutputDir staged(dir);
+  const std::vector<VariantSummary> summaries = SummarizeBatch(result);
+  WriteFileAtomic(staged.staging() / "trials.csv", TrialsCsv(result));
+  WriteFileAtomic(staged.staging() / "summary.json", BatchSummaryJson(result, summaries));
+  WriteFileAtomic(staged.staging() / "batch.json", BatchManifestJson(manifest));
+  if (plot && result.Complete()) {
+    const std::string why = PlotTrials(result, staged.staging() / "trials.png");
+    if (!why.empty()) std::cerr << "swarm3d batch: " << why << '\n';
+  }
+  staged.Commit();
+}
+
+BatchResult RunBatchInFolder(BatchSpec spec, const fs::path& dir, bool resume, bool plot,
+                             const std::function<void(size_t kept)>& on_resume) {
+  const std::string hash = ScenarioFileHash(spec.path);
+  std::string started_as = spec.path;
+  if (resume) {
+    ResumeState state = ReadResumableBatch(dir, spec, hash);
+    started_as = state.manifest.scenario;
+    spec.prior = std::move(state.done);
+    if (on_resume) on_resume(spec.prior.size());
+  }
+  const auto manifest = [&](const BatchResult& r) {
+    BatchManifest m = ManifestOf(spec, hash, r);
+    m.scenario = started_as;
+    return m;
+  };
+  spec.checkpoint = [&](const BatchResult& partial) {
+    WriteBatchFolder(dir, partial, manifest(partial), false);
+  };
+  const BatchResult result = RunBatch(spec);
+  WriteBatchFolder(dir, result, manifest(result), plot);
+  return result;
 }
 
 }  // namespace swarm3d::scenarios

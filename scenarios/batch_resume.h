@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,19 @@ struct ResumeState {
 /// unreadable, or when the folder holds another batch (file, --set, --vary or --trials differ).
 ResumeState ReadResumableBatch(const std::filesystem::path& dir, const BatchSpec& spec,
                                const std::string& scenario_hash);
+
+/// Writes a batch folder as a unit (staged, swapped in whole): trials.csv, summary.json and
+/// batch.json of the trials done (all of them once complete), and trials.png when asked.
+void WriteBatchFolder(const std::filesystem::path& dir, const BatchResult& result,
+                      const BatchManifest& manifest, bool plot);
+
+/// A batch run in a folder it can be resumed from. With resume, the batch folder at dir must
+/// hold this batch (ReadResumableBatch; it throws otherwise): its trials are kept and only the
+/// missing ones run; on_resume (may be empty) hears their count before they do. The folder is rewritten whole with
+/// the trials done at every checkpoint and at the end, complete or not (spec.interrupt stops
+/// the batch), trials.png too when plot and complete.
+BatchResult RunBatchInFolder(BatchSpec spec, const std::filesystem::path& dir, bool resume,
+                             bool plot = false,
+                             const std::function<void(size_t kept)>& on_resume = {});
 
 }  // namespace swarm3d::scenarios

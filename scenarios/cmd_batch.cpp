@@ -32,22 +32,6 @@ constexpr const char* kBatchUsage =
     "runs only the missing ones (same FILE, --trials, --set and --vary), and the folder ends\n"
     "byte-identical to an uninterrupted batch's.\n";
 
-/// Writes the batch folder as a unit: trials.csv, summary.json and batch.json of the trials
-/// done (all of them once complete), and trials.png when asked; prints the table when complete.
-void WriteBatchFolder(const std::filesystem::path& dir, const BatchResult& result,
-                      const BatchManifest& manifest, bool plot) {
-  StagedOutputDir staged(dir);
-  const std::vector<VariantSummary> summaries = SummarizeBatch(result);
-  WriteFileAtomic(staged.staging() / "trials.csv", TrialsCsv(result));
-  WriteFileAtomic(staged.staging() / "summary.json", BatchSummaryJson(result, summaries));
-  WriteFileAtomic(staged.staging() / "batch.json", BatchManifestJson(manifest));
-  if (plot && result.Complete()) {
-    const std::string why = PlotTrials(result, staged.staging() / "trials.png");
-    if (!why.empty()) std::cerr << "swarm3d batch: " << why << '\n';
-  }
-  staged.Commit();
-}
-
 }  // namespace
 
 int CmdBatch(int argc, char** argv) {
@@ -125,30 +109,13 @@ int CmdBatch(int argc, char** argv) {
     const std::filesystem::path dir =
         out_dir.empty() ? std::filesystem::path("out") / probe.name / "batch" : std::filesystem::path(out_dir);
     { const StagedOutputDir writable(dir); }
-    const std::string hash = ScenarioFileHash(spec.path);
-    std::string started_as = spec.path;
-    if (resume) {
-      ResumeState state = ReadResumableBatch(dir, spec, hash);
-      started_as = state.manifest.scenario;
-      spec.prior = std::move(state.done);
-      if (!quiet) {
-        std::cerr << "swarm3d batch: resuming " << DisplayDir(dir) << ": " << spec.prior.size()
-                  << " trials done, " << spec.variants.size() * spec.trials - spec.prior.size()
-                  << " to run\n";
-      }
-    }
-    const auto manifest = [&](const BatchResult& r) {
-      BatchManifest m = ManifestOf(spec, hash, r);
-      m.scenario = started_as;
-      return m;
-    };
     const InterruptGuard interrupts;
     spec.interrupt = &interrupts.flag();
-    spec.checkpoint = [&](const BatchResult& partial) {
-      WriteBatchFolder(dir, partial, manifest(partial), false);
-    };
-    result = RunBatch(spec);
-    WriteBatchFolder(dir, result, manifest(result), plot);
+    result = RunBatchInFolder(spec, dir, resume, plot, [&](size_t kept) {
+      if (quiet) return;
+      std::cerr << "swarm3d batch: resuming " << DisplayDir(dir) << ": " << kept
+                << " trials done, " << spec.variants.size() * spec.trials - kept << " to run\n";
+    });
     if (!result.Complete()) {
       // under MPI, the trials that were still running (on a rank that died, or being stopped)
       for (const std::string& t : result.unfinished) {

@@ -50,7 +50,8 @@ bool StagedOutputDir::IsSwarm3dOutputEntry(const std::string& name) {
   static const char* const kNames[] = {"summary.json", "metrics.csv", "frames",  "run.mp4",
                                        "trials.csv",   "candidates.csv", "REPORT.md",
                                        "best.yaml",    "plots",       "metrics.png",
-                                       "trials.png",   "results.json", "batch.json",     "frames.png"};
+                                       "trials.png",   "results.json", "batch.json",     "frames.png",
+                                       "batches"};
   for (const char* n : kNames) {
     if (name == n) return true;
   }

@@ -68,8 +68,10 @@ std::string CoverageRemark(const std::vector<RowResult>& rows, bool gradient) {
     }
     for (const auto& r : rows) {
       if (!std::isnan(r.row.thesis)) continue;
-      text +=
-          r.row.label + ": full in " + Successes(r) + " trials, " + MeanCi(r.rounds) + " steps. ";
+      const Stats vertices = StatsOf(r.summary, "vertices");
+      text += r.row.label + ": full in " + Successes(r) + " trials, " + MeanCi(r.rounds) +
+              " steps" + (Known(vertices) ? ", " + Fmt(vertices.mean) + " vertices on average" : "") +
+              ". ";
     }
     text +=
         "This rule steers guests down hop counts to the nearest vacancy; the thesis's "
@@ -115,6 +117,17 @@ Experiment CoverageExperiment(bool gradient) {
             {"rhombic dodecahedron", "coverage_rhombic_dodecahedron.yaml", rule,
              steps(GridKind::kRhombicDodecahedron), "", kNaN, ""}};
   if (gradient) {
+    // a region of 5 x 5 x 2 of the BCC lattice's cubic cells (side 4·R_s/√5) holds exactly 100
+    // inside vertices wherever the agreed grid's origin falls (`swarm3d grids --offsets`): one
+    // vehicle a vertex, no spare ones
+    x.rows.push_back({"truncated octahedron, 100 vehicles for 100 vertices",
+                      "coverage_truncated_octahedron.yaml",
+                      {"algorithm.rule=gradient", "region.size=[89.4427191,89.4427191,35.77708764]",
+                       "vehicles.count=100"},
+                      kNaN,
+                      "—",
+                      kNaN,
+                      ""});
     x.rows.push_back({"truncated octahedron, 30 % loss",
                       "coverage_truncated_octahedron.yaml",
                       {"algorithm.rule=gradient", "comms.loss=0.3"},

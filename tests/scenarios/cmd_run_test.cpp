@@ -126,6 +126,42 @@ TEST_F(CmdRunTest, ReproduceWritesItsFolderAsAUnit) {
   EXPECT_EQ(ReadAll(dir_ / "rep/mine.txt"), "keep");
 }
 
+TEST_F(CmdRunTest, ReproduceResumeRunsOnlyTheCasesAKillLeftUndone) {
+  const std::string scenarios = std::string(std::getenv("SWARM3D_SOURCE_DIR")) + "/scenarios";
+  const std::string command = "reproduce --trials 1 --only formation --jobs 2 --out rep --scenarios '" +
+                              scenarios + "'";
+  std::string err;
+  ASSERT_EQ(Swarm3d(command + " --quiet", err), 0) << err;
+  const std::string report = ReadAll(dir_ / "rep/REPORT.md");
+  // every case's trials are in the report's folder, none left beside it
+  std::vector<fs::path> cases;
+  for (const auto& e : fs::directory_iterator(dir_ / "rep/batches/formation")) cases.push_back(e.path());
+  std::sort(cases.begin(), cases.end());
+  ASSERT_GE(cases.size(), 2u);
+  for (const fs::path& c : cases) EXPECT_TRUE(fs::exists(c / "trials.csv")) << c;
+  EXPECT_FALSE(fs::exists(dir_ / "rep.batches"));
+  // a kill after the first case: its folder is beside the report, the others were never written
+  fs::create_directories(dir_ / "rep.batches/formation");
+  fs::copy(cases[0], dir_ / "rep.batches/formation" / cases[0].filename(), fs::copy_options::recursive);
+  fs::remove_all(dir_ / "rep/batches");
+  ASSERT_EQ(Swarm3d(command + " --resume", err), 0) << err;
+  EXPECT_NE(err.find(cases[0].filename().string() + ": kept 1 of 1 trials"), std::string::npos) << err;
+  EXPECT_EQ(err.find(cases[1].filename().string() + ": kept 1 of 1 trials"), std::string::npos) << err;
+  EXPECT_EQ(ReadAll(dir_ / "rep/REPORT.md"), report);
+  // a finished report's cases are kept by --resume: nothing runs again
+  ASSERT_EQ(Swarm3d(command + " --resume", err), 0) << err;
+  for (const fs::path& c : cases) {
+    EXPECT_NE(err.find(c.filename().string() + ": kept 1 of 1 trials"), std::string::npos) << err;
+  }
+  EXPECT_EQ(ReadAll(dir_ / "rep/REPORT.md"), report);
+  // a resume asked of other trials names the case folder and the reason
+  EXPECT_NE(Swarm3d("reproduce --trials 2 --only formation --out rep --resume --quiet --scenarios '" +
+                        scenarios + "'",
+                    err),
+            0);
+  EXPECT_NE(err.find("--trials counts differ"), std::string::npos) << err;
+}
+
 TEST_F(CmdRunTest, BadSetAndBadUsageExitTwo) {
   Write("ok.yaml", "name: ok\n");
   std::string err;

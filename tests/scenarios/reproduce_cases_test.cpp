@@ -119,13 +119,15 @@ TEST(ReproduceRemarkTest, CoverageCountsTheThesisFiguresInsideOurIntervalsAndThe
 TEST(ReproduceRemarkTest, GradientCoverageJudgesTheStepGoalForTheTruncatedOctahedron) {
   const auto all = Experiments();
   const Experiment& x = Find(all, "coverage_gradient");
-  ASSERT_EQ(x.rows.size(), 5u);  // four grids and TO under loss
+  ASSERT_EQ(x.rows.size(), 6u);  // four grids, TO without spare vehicles, TO under loss
   std::vector<RowResult> rows;
   for (const Row& row : x.rows) rows.push_back(Measured(row, "spreading_steps", Around(20, 1, 20)));
   EXPECT_NE(x.remark(rows).find("is met"), std::string::npos);
   rows[0] = Measured(x.rows[0], "spreading_steps", Around(40, 1, 20));
   EXPECT_NE(x.remark(rows).find("is missed"), std::string::npos);
   EXPECT_NE(x.remark(rows).find("30 % loss: full in 20/20"), std::string::npos) << x.remark(rows);
+  EXPECT_NE(x.remark(rows).find("100 vehicles for 100 vertices: full in 20/20"), std::string::npos)
+      << x.remark(rows);
 }
 
 TEST(ReproduceRemarkTest, LevyReadingsCompareEachReadingWithItsMethodsScenarioReading) {
