@@ -356,10 +356,12 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
   const size_t hard = BuildPlanes(o, velocity);
   bool feasible = false;
   Vec3 safe = SolveOrca(planes_, profile_.v_max_m_s, preferred, &feasible, hard);
-  if (feasible && SquaredNorm(safe - preferred) <= kUnchanged_m_s * kUnchanged_m_s) {
+  if (feasible && SquaredNorm(safe - aim) <= kUnchanged_m_s * kUnchanged_m_s) {
     // the aim is safe; so must the wanted command be on its way there (a turn toward a safe aim
     // can sweep the heading through a wall or a vehicle): its speed along the heading it turns to
-    // is kept within what the planes permit
+    // is kept within what the planes permit. (A right-of-way step the planes permit is flown
+    // below: the wanted command ignores it, and two vehicles side by side, each heading a
+    // little toward the other, stood still for the round's timeout.)
     engine::Pose next = pose;
     next.yaw_rad += desired.yaw_rate_rad_s * dt_s_;
     next.pitch_rad += desired.pitch_rate_rad_s * dt_s_;
