@@ -251,6 +251,22 @@ TEST_P(EncounterTest, ClimbingAnEdgePastAVehicleHoldingItsStation) {
   EXPECT_LT(o.final_distance_m[0], reach_m()) << GetParam();
 }
 
+TEST_P(EncounterTest, SideBySideEachHeadingALittleTowardTheOther) {
+  // two vehicles a safety distance apart, each sent to a point ahead and below whose bearing
+  // leans toward the other (two holders of nearby stations, intruders.yaml trial 2): each must
+  // take its step aside and go, not stand for ever facing its goal
+  if (profile().v_min_m_s > 0.0) GTEST_SKIP() << "a vehicle that cannot stop is never at rest";
+  const double safety_m = 2.0 * profile().radius_m + engine::AvoidanceConfig{}.separation_margin_m;
+  const double k = safety_m / 0.9;
+  const Vec3 a{0, 0, 0}, b{0, safety_m, 0};
+  const Vec3 goal_a = a + Vec3{1.59, 0.44, -1.26} * k;
+  const Vec3 goal_b = b + Vec3{1.57, -0.46, -3.8} * k;
+  const Outcome o = Fly(GetParam(), {{a, goal_a}, {b, goal_b}}, 30.0);
+  ExpectSafe(o);
+  EXPECT_LT(o.final_distance_m[0], reach_m()) << GetParam();
+  EXPECT_LT(o.final_distance_m[1], reach_m()) << GetParam();
+}
+
 INSTANTIATE_TEST_SUITE_P(Profiles, EncounterTest,
                          ::testing::Values("quadrotor", "fixed_wing", "hovering_auv", "torpedo_auv"),
                          [](const auto& p) { return p.param; });

@@ -225,6 +225,49 @@ TEST(CoverageTest, AVehicleLeftAloneAboutItsVertexMovesInToTheVertex) {
   EXPECT_EQ(agent.goal_m(), agent.base_m());
 }
 
+TEST(CoverageTest, TwoHoldersOfAPointKeepTheirOwnStationsWhileTheGridShifts) {
+  // two vehicles 0.9 m apart hold one vertex while consensus still moves the grid by more than
+  // half a metre a round (a third sender's seed 6 m off pulls theirs). Each message names the
+  // point its sender held the round before; judged against this round's point, each missed the
+  // other, both took station 0 and stood side by side short of it (intruders.yaml, trial 2)
+  const Box region{{0, 0, 0}, {100, 100, 100}};
+  std::vector<std::unique_ptr<SpreadAgent>> agents;
+  for (uint32_t id = 0; id < 2; ++id) {
+    agents.push_back(
+        std::make_unique<SpreadAgent>(SpreadParams{}, RegionTargets(VertexSet::kInside)));
+    agents.back()->Reset(Context(id, 3, region, 10.0, 40.0, 1));
+  }
+  const Vec3 positions[2] = {{50, 50, 50}, {50.9, 50, 50}};
+  auto far = std::make_shared<SpreadMessage>();
+  far->seed_m = {56, 50, 50};
+  far->base_m = {80, 80, 80};
+  std::shared_ptr<const MessagePayload> said[2];
+  int shared_rounds = 0;
+  for (uint64_t round = 0; round < 6; ++round) {
+    std::shared_ptr<const MessagePayload> next[2];
+    for (int i = 0; i < 2; ++i) {
+      std::vector<Message> inbox = {Message{VehicleId{2}, far}};
+      if (said[1 - i] != nullptr) {
+        inbox.push_back(Message{VehicleId{static_cast<uint32_t>(1 - i)}, said[1 - i]});
+      }
+      Observation o;
+      o.round = round;
+      o.round_start = true;
+      o.self.pose.position_m = positions[i];
+      o.inbox = inbox;
+      next[i] = agents[i]->Step(o).broadcast;
+    }
+    said[0] = next[0];
+    said[1] = next[1];
+    ASSERT_EQ(agents[0]->stage(), SpreadStage::kConsensus) << "round " << round;
+    // (rounds 0 and 1: each first hears the other, then both name the same point)
+    if (round < 2 || Distance(agents[0]->base_m(), agents[1]->base_m()) > 0.5) continue;
+    ++shared_rounds;
+    EXPECT_GT(Distance(agents[0]->goal_m(), agents[1]->goal_m()), 1.0) << "round " << round;
+  }
+  EXPECT_GE(shared_rounds, 3);
+}
+
 TEST(CoverageTest, EvaluatorCountsOccupancyFromTheSnapshot) {
   RunContext run;
   run.world.region = Box{{0, 0, 0}, {50, 50, 40}};
