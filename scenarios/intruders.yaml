@@ -49,8 +49,9 @@ stop:
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials: all 50
 # filled the grid and saw every intruder, in 18.1 spreading steps on average (rounds_to_full
 # 29.1, 22-42), no contact, closest gap 0.18 m; in 8 trials a round ended by its timeout. With
-# the stalls behind those removed (be3a310, 06eef4c), 20 trials: all filled, rounds_to_full 28.0
-# on average, closest gap 0.27 m, and 1 trial with a round timeout.
+# three kinds of stall behind them removed (be3a310, 06eef4c), 50 trials: all filled, 7 with a
+# round timeout, closest gap 0.23 m; the stall left is a vehicle climbing a wall below a station
+# holder, its climb capped by the pitch limit.
 expect:
   success: true
   occupancy: {min: 1}
