@@ -203,7 +203,12 @@ std::string RunReproduce(const ReproduceSpec& spec) {
   const bool gnuplot = HaveGnuplot();
   // every case's trials, kept beside the report while it runs (what resume reads after a kill)
   const std::filesystem::path batches = BatchesDir(spec.out_dir);
-  if (!spec.resume) std::filesystem::remove_all(batches);
+  if (!spec.resume && std::filesystem::exists(batches)) {
+    // hours of trials are never thrown away unasked
+    throw std::runtime_error(DisplayDir(batches) +
+                             " holds the trials of a reproduce that did not finish: continue it "
+                             "with --resume, or remove the folder to start again");
+  }
   std::filesystem::create_directories(batches);
 
   std::string md = "# swarm3d: the thesis's experiments, reproduced\n\n";

@@ -20,7 +20,8 @@ struct ReproduceSpec {
   std::vector<std::string> only;  ///< experiment ids to run (empty = all)
   /// Keep the trials a killed or interrupted reproduce left in BatchesDir(out_dir), or a
   /// finished one in out_dir/batches/, for the cases whose file, sets and trials match, and run
-  /// only the missing ones. Without it those are discarded and every trial runs.
+  /// only the missing ones. Without it every trial runs, and a BatchesDir left by an unfinished
+  /// reproduce is refused (it is not thrown away unasked).
   bool resume = false;
   /// When set and it becomes true, the running case stops at its next tick (what it did is
   /// kept in BatchesDir for resume) and RunReproduce throws ReproduceInterrupted.

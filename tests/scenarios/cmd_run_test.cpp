@@ -144,6 +144,11 @@ TEST_F(CmdRunTest, ReproduceResumeRunsOnlyTheCasesAKillLeftUndone) {
   fs::create_directories(dir_ / "rep.batches/formation");
   fs::copy(cases[0], dir_ / "rep.batches/formation" / cases[0].filename(), fs::copy_options::recursive);
   fs::remove_all(dir_ / "rep/batches");
+  // without --resume, the trials a kill left are not thrown away
+  EXPECT_NE(Swarm3d(command + " --quiet", err), 0);
+  EXPECT_NE(err.find("rep.batches/ holds the trials of a reproduce that did not finish"),
+            std::string::npos)
+      << err;
   ASSERT_EQ(Swarm3d(command + " --resume", err), 0) << err;
   EXPECT_NE(err.find(cases[0].filename().string() + ": kept 1 of 1 trials"), std::string::npos) << err;
   EXPECT_EQ(err.find(cases[1].filename().string() + ": kept 1 of 1 trials"), std::string::npos) << err;
