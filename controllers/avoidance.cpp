@@ -124,18 +124,24 @@ Vec3 Avoidance::SideStep(const Observation& o, const Vec3& along, const Vec3& ot
   };
   if (standing) {
     // a vehicle holding its station does not reciprocate: of the sideways directions (across
-    // the path: away from the other, and the eight of right and up), the one that clears it in
-    // the shortest step the walls have room for. It is the side ORCA's geometry already steers
-    // to when nothing walls it off (a rule that fought it held a vehicle at a standstill on the
-    // floor of the region); at the edge of two walls it is the way out along one of them
+    // the path: away from the other, and the eight of right and up), the one the walls have room
+    // for that clears it soonest: the turn onto it at the turn-rate limit, then the step at the
+    // right-of-way speed. Away from walls it is the side ORCA's geometry already steers to (a
+    // rule that fought it held a vehicle at a standstill on the floor of the region); at the edge
+    // of two walls it is the way out along one of them. The turn keeps the choice as the vehicle
+    // turns onto it: by the step alone two ways about as short took turns with the wanted path's
+    // small changes, and the vehicle turned in place between them below the other for rounds
     const Vec3 off = other_m - along * Dot(other_m, along);  // the other's offset from the path
     const Vec3 up = Cross(right, along);
     const double k = std::sqrt(0.5);
     const Vec3 candidates[9] = {off * -1.0,       right,           -right,
                                 up,               -up,             (right + up) * k,
                                 (right - up) * k, (up - right) * k, (right + up) * -k};
+    const Vec3 heading = engine::Centreline(o.self.pose);
+    const double turn_rad_s = std::min(profile_.q_max_rad_s, profile_.r_max_rad_s);
+    const double step_m_s = kRightOfWay * profile_.v_max_m_s;
     Vec3 best;
-    double best_step_m = std::numeric_limits<double>::infinity();
+    double best_s = std::numeric_limits<double>::infinity();
     for (const Vec3& c : candidates) {
       if (SquaredNorm(c) < 1e-12) continue;
       const Vec3 d = engine::Normalized(c);
@@ -144,8 +150,11 @@ Vec3 Avoidance::SideStep(const Observation& o, const Vec3& along, const Vec3& ot
       const double b = Dot(d, off);
       const double step_m =
           b + std::sqrt(std::max(0.0, b * b - SquaredNorm(off) + combined_m * combined_m));
-      if (step_m < best_step_m - 1e-9 && step_m <= room_along(d)) {
-        best_step_m = step_m;
+      if (step_m > room_along(d)) continue;
+      const double turn_s = std::acos(Clamp(Dot(heading, d), -1.0, 1.0)) / turn_rad_s;
+      const double time_s = turn_s + step_m / step_m_s;
+      if (time_s < best_s - 1e-9) {
+        best_s = time_s;
         best = d;
       }
     }
@@ -295,32 +304,47 @@ double Avoidance::SpeedAlong(const Vec3& heading, double speed_now_m_s, double w
   double low = lo, high = hi;
   if (permitted(planes_.size(), low, high)) return Clamp(wanted_m_s, low, high);
   // no reachable speed keeps every plane: the vehicle cannot yet fly the safe velocity along its
-  // heading. It takes the reachable speed nearest the safe velocity's component along it while
-  // the turn brings the heading round (the tracking lag of non-holonomic ORCA), within what the
-  // hard planes permit (walls, and vehicles already within the keep-out distance); when
-  // even they cannot be kept, the reachable speed that breaks them least
-  if (permitted(hard, low, high)) return Clamp(wanted_m_s, low, high);
+  // heading (the tracking lag of non-holonomic ORCA while the turn brings the heading round).
+  // Within what the hard planes permit (walls, and vehicles already within the keep-out
+  // distance), it takes the speed that breaks the others least, no faster than the safe
+  // velocity's component along the heading: a heading that still points into another's velocity
+  // obstacle brakes. (That component, flown as it was, let two vehicles turning onto nearly the
+  // same course from either side close at 3 m/s from 1.6 m while each turned, and meet.) When
+  // even the hard planes cannot be kept, the reachable speed that breaks them least
+  if (permitted(hard, low, high)) {
+    const double wanted = Clamp(wanted_m_s, low, high);
+    return LeastViolation(heading, hard, planes_.size(), low, wanted, wanted);
+  }
+  return LeastViolation(heading, 0, hard, lo, hi, wanted_m_s);
+}
+
+double Avoidance::LeastViolation(const Vec3& heading, size_t first, size_t last, double lo,
+                                 double hi, double wanted_m_s) const {
+  // how far speed s along the heading breaks the worst of the planes [first, last)
   auto worst = [&](double s) {
     double v = -std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < hard; ++k) {
+    for (size_t k = first; k < last; ++k) {
       v = std::max(v, Dot(planes_[k].normal, planes_[k].point) - s * Dot(planes_[k].normal, heading));
     }
     return v;
   };
   // the worst violation is convex and piecewise linear in s: its minimum is at an end of the
-  // interval or where two planes' violations cross
-  double best_s = lo, best_v = worst(lo);
+  // interval or where two planes' violations cross, or anywhere on a flat bottom (where the
+  // speed nearest the wanted one is taken)
+  double best_s = Clamp(wanted_m_s, lo, hi), best_v = worst(best_s);
   auto consider = [&](double s) {
     if (!(s >= lo && s <= hi)) return;
     const double v = worst(s);
-    if (v < best_v) {
+    if (v < best_v - 1e-12 ||
+        (v <= best_v + 1e-12 && std::abs(s - wanted_m_s) < std::abs(best_s - wanted_m_s))) {
       best_s = s;
       best_v = v;
     }
   };
+  consider(lo);
   consider(hi);
-  for (size_t i = 0; i < hard; ++i) {
-    for (size_t j = i + 1; j < hard; ++j) {
+  for (size_t i = first; i < last; ++i) {
+    for (size_t j = i + 1; j < last; ++j) {
       const double ai = Dot(planes_[i].normal, heading), aj = Dot(planes_[j].normal, heading);
       if (std::abs(ai - aj) <= 1e-12) continue;
       consider((Dot(planes_[i].normal, planes_[i].point) - Dot(planes_[j].normal, planes_[j].point)) /

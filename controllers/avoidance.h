@@ -77,6 +77,10 @@ class Avoidance {
   /// does, that keeps the first `hard` planes, or else that breaks them least.
   double SpeedAlong(const engine::Vec3& heading, double speed_now_m_s, double wanted_m_s,
                     size_t hard) const;
+  /// The speed in [lo, hi] along heading that breaks the worst of planes [first, last) least
+  /// (of equal ones, the nearest wanted_m_s).
+  double LeastViolation(const engine::Vec3& heading, size_t first, size_t last, double lo,
+                        double hi, double wanted_m_s) const;
 
   engine::VehicleProfile profile_;
   engine::AvoidanceConfig config_{false, 0.0, 0.0};

@@ -49,9 +49,10 @@ stop:
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials: all 50
 # filled the grid and saw every intruder, in 18.1 spreading steps on average (rounds_to_full
 # 29.1, 22-42), no contact, closest gap 0.18 m; in 8 trials a round ended by its timeout. With
-# three kinds of stall behind them removed (be3a310, 06eef4c), 50 trials: all filled, 7 with a
-# round timeout, closest gap 0.23 m; the stall left is a vehicle climbing a wall below a station
-# holder, its climb capped by the pitch limit.
+# four kinds of stall behind them removed (be3a310, 06eef4c, and the step aside chosen by the
+# time to turn onto it as well), and a vehicle that brakes while its heading still points into
+# another's velocity obstacle, 50 trials: all filled, none with a round timeout, no contact,
+# closest gap 0.26 m, mean simulated time 201 s (241 s before).
 expect:
   success: true
   occupancy: {min: 1}

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,14 +52,15 @@ class GoalAgent : public engine::Agent {
 struct Leg {
   Vec3 start_m;
   Vec3 goal_m;
-  double cap_m_s = 0.0;  // 0: v_max
+  double cap_m_s = 0.0;                                       // 0: v_max
+  double yaw_rad = std::numeric_limits<double>::quiet_NaN();  // NaN: pointing at the goal
 };
 
 struct Outcome {
   uint64_t collisions = 0;
   uint64_t wall_contacts = 0;
   double min_separation_m = 0.0;
-  std::vector<double> max_deviation_m;  // largest distance from the straight start→goal line
+  std::vector<double> max_deviation_m;   // largest distance from the straight start→goal line
   std::vector<double> final_distance_m;  // from the goal at the end
   double max_speed_m_s = 0.0;
   uint64_t hash = 0;
@@ -77,7 +79,8 @@ WorldConfig Config(const std::string& profile_name, const std::vector<Leg>& legs
   c.placement.random_heading = false;
   c.comms.range_m = 1.0;
   c.avoidance.enabled = avoidance;
-  c.sensing.proximity_range_m = engine::DefaultProximityRange(c.profile, c.avoidance.separation_margin_m);
+  c.sensing.proximity_range_m =
+      engine::DefaultProximityRange(c.profile, c.avoidance.separation_margin_m);
   return c;
 }
 
@@ -88,7 +91,7 @@ Outcome Fly(const std::string& profile_name, const std::vector<Leg>& legs, doubl
   for (const Leg& l : legs) {
     double yaw = 0, pitch = 0;
     engine::HeadingAngles(l.goal_m - l.start_m, yaw, pitch);
-    config.placement.headings_rad.push_back(yaw);
+    config.placement.headings_rad.push_back(std::isnan(l.yaw_rad) ? yaw : l.yaw_rad);
   }
   engine::World world(config, engine::RoundRule{engine::RoundRule::Kind::kPeriodic, 1.0, 60.0});
   std::vector<std::unique_ptr<engine::Agent>> owned;
@@ -173,8 +176,8 @@ TEST_P(EncounterTest, OvertakingASlowerVehicle) {
   const double slow = std::max(profile().v_min_m_s, 0.3 * profile().v_max_m_s);
   // the slow one starts a little ahead on the same line, the fast one catches it up
   const Outcome o = Fly(GetParam(),
-                        {{{-h, 0, 0}, {3 * h, 0, 0}}, {{-h + 4.0 * profile().radius_m + 2.0, 0, 0},
-                                                        {3 * h, 0, 0}, slow}},
+                        {{{-h, 0, 0}, {3 * h, 0, 0}},
+                         {{-h + 4.0 * profile().radius_m + 2.0, 0, 0}, {3 * h, 0, 0}, slow}},
                         4.0 * h / slow + 20.0);
   ExpectSafe(o);
 }
@@ -225,8 +228,10 @@ TEST_P(EncounterTest, BoxedInACorner) {
     return StationPoint(corner, k, g.StationSpacing(), profile().v_min_m_s <= 0.0, allowed);
   };
   const Outcome o = Fly(GetParam(),
-                        {{{20, 20, 20}, station(0)}, {{30, 10, 10}, station(1)},
-                         {{10, 30, 10}, station(2)}, {{10, 10, 30}, station(3)}},
+                        {{{20, 20, 20}, station(0)},
+                         {{30, 10, 10}, station(1)},
+                         {{10, 30, 10}, station(2)},
+                         {{10, 10, 30}, station(3)}},
                         80.0, region);
   ExpectSafe(o);
   EXPECT_EQ(o.wall_contacts, 0u) << GetParam();
@@ -251,6 +256,43 @@ TEST_P(EncounterTest, ClimbingAnEdgePastAVehicleHoldingItsStation) {
   EXPECT_LT(o.final_distance_m[0], reach_m()) << GetParam();
 }
 
+TEST_P(EncounterTest, ClimbingAWallBelowAVehicleHoldingItsStation) {
+  // a vehicle climbs beside a wall to a vertex beyond the ceiling (held just below it) and meets a
+  // vehicle holding its station above, a little off its path toward the region (intruders.yaml
+  // trials 28 and 49). The side ORCA steers to is into the wall; it must step aside the other
+  // way and climb past, not stand below for the round's timeout (it did for eight rounds)
+  if (profile().v_min_m_s > 0.0) GTEST_SKIP() << "a vehicle that cannot stop does not hold a wall";
+  const double size = 56.0;
+  const Box region{{0, 0, 0}, {size, size, size}};
+  const double r = profile().radius_m;
+  const double k = (2.0 * r + engine::AvoidanceConfig{}.separation_margin_m) / 0.9;
+  struct Case {
+    Vec3 start, holder_offset, goal;
+    double yaw_rad;  // as the vehicle stood there
+  };
+  // (the quadrotor's geometry there, scaled by radius and safety distance)
+  const Case cases[2] = {
+      // trial 28: near the edge of two walls
+      {{size - r * 5.51, size - r * 2.35, 36.45},
+       Vec3{-0.092, -0.331, 2.331} * k,
+       {size - r * 5.67, size - r * 2.67, 55.2},
+       0.737},
+      // trial 49: one wall
+      {{r * 2.33, size - r * 8.23, 34.96},
+       Vec3{0.34, -0.09, 2.40} * k,
+       {r * 2.67, size - r * 8.37, 55.2},
+       3.10},
+  };
+  for (const Case& c : cases) {
+    const Vec3 holder = c.start + c.holder_offset;
+    const Outcome o =
+        Fly(GetParam(), {{c.start, c.goal, 0.0, c.yaw_rad}, {holder, holder}}, 60.0, region);
+    ExpectSafe(o);
+    EXPECT_EQ(o.wall_contacts, 0u) << GetParam();
+    EXPECT_LT(o.final_distance_m[0], reach_m()) << GetParam() << " from z " << c.start.z;
+  }
+}
+
 TEST_P(EncounterTest, SideBySideEachHeadingALittleTowardTheOther) {
   // two vehicles a safety distance apart, each sent to a point ahead and below whose bearing
   // leans toward the other (two holders of nearby stations, intruders.yaml trial 2): each must
@@ -268,7 +310,8 @@ TEST_P(EncounterTest, SideBySideEachHeadingALittleTowardTheOther) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Profiles, EncounterTest,
-                         ::testing::Values("quadrotor", "fixed_wing", "hovering_auv", "torpedo_auv"),
+                         ::testing::Values("quadrotor", "fixed_wing", "hovering_auv",
+                                           "torpedo_auv"),
                          [](const auto& p) { return p.param; });
 
 TEST(AvoidanceSwitchTest, OffReproducesThePassThroughContact) {
@@ -292,7 +335,7 @@ TEST(AvoidanceDeterminismTest, ConvergingRunHashesAreEqualAndGolden) {
   EXPECT_EQ(a.hash, b.hash);
   EXPECT_EQ(a.collisions, 0u);
   // golden: change only on purpose, and say why in the commit
-  EXPECT_EQ(a.hash, 0x721a67cefce999eaull) << std::hex << a.hash;
+  EXPECT_EQ(a.hash, 0x53169fca25b3afe4ull) << std::hex << a.hash;
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/guidance.h"
 #include "engine/rng.h"
 
 namespace swarm3d::controllers {
@@ -93,10 +94,10 @@ TEST(AvoidanceTest, BacksOffAWallAheadAndNotAWallBehind) {
 TEST(AvoidanceTest, ClimbsBesideAWallAtThePitchLimit) {
   const VehicleProfile& pf = Profile("quadrotor");
   const Avoidance a = Filter("quadrotor");
-  Vec3 p{55.4, 28.0, 20.0};  // 0.6 m from the wall x = 56, the clearance it keeps
+  Vec3 p{55.4, 28.0, 20.0};            // 0.6 m from the wall x = 56, the clearance it keeps
   const Vec3 other{54.3, 28.0, 21.9};  // a vehicle holding its station above and inward
   engine::Pose pose;
-  pose.yaw_rad = 0.0;                  // the horizontal part of the heading points at the wall
+  pose.yaw_rad = 0.0;                    // the horizontal part of the heading points at the wall
   pose.pitch_rad = -pf.pitch_limit_rad;  // nose up, as far as it goes
   double speed = 0.0;
   double closest_wall_m = 1e9;
@@ -106,8 +107,8 @@ TEST(AvoidanceTest, ClimbsBesideAWallAtThePitchLimit) {
     Observation o = Flying(speed, others, walls);
     o.self.pose = pose;
     const Vec3 intended = Vec3{-0.3, 0.0, 5.0} * (5.0 / Norm(Vec3{-0.3, 0.0, 5.0}));
-    const Command c = a.Filter(o, Command{std::min(speed + pf.a_max_m_s2 * kDt, 5.0), 0, 0},
-                               &intended, 14.0);
+    const Command c =
+        a.Filter(o, Command{std::min(speed + pf.a_max_m_s2 * kDt, 5.0), 0, 0}, &intended, 14.0);
     pose.yaw_rad += c.yaw_rate_rad_s * kDt;
     pose.pitch_rad = std::clamp(pose.pitch_rad + c.pitch_rate_rad_s * kDt, -pf.pitch_limit_rad,
                                 pf.pitch_limit_rad);
@@ -136,6 +137,63 @@ TEST(AvoidanceTest, SteeperThanThePitchLimitTurnsTheHeadingOffTheWall) {
   EXPECT_GT(std::abs(c.yaw_rate_rad_s), 0.5 * pf.r_max_rad_s) << "it must turn";
 }
 
+// Two quadrotors of intruders.yaml trial 40, 1.7 m apart, each just sent toward nearly the same
+// point and still turning onto that course from either side: the one above dives at 3.5 m/s,
+// its heading 60 degrees off its safe velocity. Flying that velocity's part along the heading
+// while it turned, it closed at 3 m/s and they met; braking while the heading still points into
+// the other's velocity obstacle, they must stay apart. (Kinematics as the engine applies them.)
+TEST(AvoidanceTest, TwoTurningOntoOneCourseFromEitherSideStayApart) {
+  const VehicleProfile& pf = Profile("quadrotor");
+  struct Body {
+    engine::VehicleState state;
+    Vec3 goal_m;
+    Guidance guidance;
+  };
+  auto make = [&](const Vec3& p, double speed, double yaw, double pitch, const Vec3& goal) {
+    Body b;
+    b.state.pose.position_m = p;
+    b.state.pose.yaw_rad = yaw;
+    b.state.pose.pitch_rad = pitch;
+    b.state.speed_m_s = speed;
+    b.goal_m = goal;
+    b.guidance = Guidance(pf, GuidanceParams{}, engine::AvoidanceConfig{}, kDt);
+    return b;
+  };
+  Body bodies[2] = {make({36.166, 21.979, 33.930}, 1.432, 0.235, 0.720, {47.50, 12.39, 26.26}),
+                    make({37.176, 23.331, 34.229}, 3.535, -2.003, 0.908, {47.47, 12.38, 26.26})};
+  double closest_m = 1e9;
+  for (int k = 0; k < 300; ++k) {
+    Command commands[2];
+    for (int i = 0; i < 2; ++i) {
+      const Body& me = bodies[i];
+      const Body& other = bodies[1 - i];
+      std::vector<ProximitySighting> others = {
+          {other.state.pose.position_m - me.state.pose.position_m,
+           engine::Centreline(other.state.pose) * other.state.speed_m_s -
+               engine::Centreline(me.state.pose) * me.state.speed_m_s,
+           pf.radius_m}};
+      Observation o = Flying(me.state.speed_m_s, others);
+      o.self = me.state;
+      o.time_s = k * kDt;
+      bool arrived = false;
+      commands[i] = me.guidance.Fly(o, me.goal_m, arrived);
+    }
+    for (int i = 0; i < 2; ++i) {
+      engine::VehicleState& s = bodies[i].state;
+      const Command& c = commands[i];
+      ASSERT_LE(std::abs(c.speed_m_s - s.speed_m_s), pf.a_max_m_s2 * kDt + kEps);
+      s.speed_m_s = c.speed_m_s;
+      s.pose.yaw_rad += c.yaw_rate_rad_s * kDt;
+      s.pose.pitch_rad = std::clamp(s.pose.pitch_rad + c.pitch_rate_rad_s * kDt,
+                                    -pf.pitch_limit_rad, pf.pitch_limit_rad);
+      s.pose.position_m += engine::Centreline(s.pose) * (s.speed_m_s * kDt);
+    }
+    closest_m = std::min(
+        closest_m, Distance(bodies[0].state.pose.position_m, bodies[1].state.pose.position_m));
+  }
+  EXPECT_GT(closest_m, 2.0 * pf.radius_m) << "their surfaces met";
+}
+
 TEST(AvoidanceTest, NeverExceedsTheProfileLimits) {
   engine::Rng rng(11);
   for (const std::string name : {"quadrotor", "fixed_wing", "hovering_auv", "torpedo_auv"}) {
@@ -156,7 +214,8 @@ TEST(AvoidanceTest, NeverExceedsTheProfileLimits) {
       o.self.pose.yaw_rad = rng.Uniform(-3.0, 3.0);
       // a wanted command within the limits (guidance's job), which the filter must keep within them
       const double dv = pf.a_max_m_s2 * kDt;
-      const double wanted_speed = std::clamp(speed + rng.Uniform(-dv, dv), pf.v_min_m_s, pf.v_max_m_s);
+      const double wanted_speed =
+          std::clamp(speed + rng.Uniform(-dv, dv), pf.v_min_m_s, pf.v_max_m_s);
       const Command wanted{wanted_speed, 0.0, 0.0};
       const Command c = a.Filter(o, wanted);
       ASSERT_GE(c.speed_m_s, pf.v_min_m_s - kEps) << name;
@@ -165,7 +224,8 @@ TEST(AvoidanceTest, NeverExceedsTheProfileLimits) {
       ASSERT_LE(std::abs(c.pitch_rate_rad_s), pf.q_max_rad_s + kEps) << name;
       ASSERT_LE(std::abs(c.yaw_rate_rad_s), pf.r_max_rad_s + kEps) << name;
       const double cp = std::cos(o.self.pose.pitch_rad);
-      ASSERT_LE(std::hypot(c.pitch_rate_rad_s, cp * c.yaw_rate_rad_s), pf.u_max_rad_s + kEps) << name;
+      ASSERT_LE(std::hypot(c.pitch_rate_rad_s, cp * c.yaw_rate_rad_s), pf.u_max_rad_s + kEps)
+          << name;
     }
   }
 }
