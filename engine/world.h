@@ -15,9 +15,11 @@ namespace swarm3d::engine {
 
 class World {
  public:
-  /// Builds the Bullet world, walls, vehicles (placed from config) and targets. The agents'
-  /// decisions run on `threads` threads (the calling one included); results are the same for
-  /// any count. Agents that must run on the calling thread (Python's) need threads = 1.
+  /// Builds the Bullet world, walls, vehicles (placed from config) and targets. A tick's
+  /// per-vehicle stages (sensing, the comm graph, the agents' decisions, actuation, read-back,
+  /// detection) run on `threads` threads (the calling one included); the Bullet step and the
+  /// delivery of messages stay on the calling thread, and results are the same for any count.
+  /// Agents that must run on the calling thread (Python's) need threads = 1.
   World(const WorldConfig& config, const RoundRule& rounds, unsigned threads = 1);
   ~World();
   World(const World&) = delete;

@@ -62,7 +62,7 @@ uint64_t ParseTrials(std::string_view text);
 unsigned ParseJobs(std::string_view text);
 /// The default --jobs: the machine's hardware threads (at least 1).
 unsigned DefaultJobs();
-/// --threads N: threads a trial's agents decide on, in 1..1024.
+/// --threads N: threads a trial's per-vehicle tick stages run on, in 1..1024.
 unsigned ParseThreads(std::string_view text);
 /// A progress line of a pool of runs on stderr, e.g. "batch: 12/50 trials  30.1 s elapsed  ETA
 /// 95 s": rewritten in place about twice a second on a terminal, every 10 s into a log.

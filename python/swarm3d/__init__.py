@@ -108,8 +108,8 @@ def run(scenario, out=None, frames=False, threads=None):
     Without ``out`` or ``frames`` nothing is written. With ``out`` (or ``frames=True``, whose
     folder defaults to the CLI's ``out/<name>/``) the folder ``swarm3d run`` writes is written,
     as one unit: ``metrics.csv``, ``summary.json``, ``frames/`` and, when the scenario asks,
-    ``metrics.png`` and ``run.mp4``. The agents decide on ``threads`` threads (default: the
-    machine's cores, as ``swarm3d run``); the results are the same for any count. The GIL is
+    ``metrics.png`` and ``run.mp4``. A tick's per-vehicle stages run on ``threads`` threads
+    (default: the machine's cores, as ``swarm3d run``); the results are the same for any count. The GIL is
     released while the run goes; Ctrl-C stops it.
     """
     threads = _threads(threads, _os.cpu_count() or 1)
