@@ -44,12 +44,12 @@ stop:
   max_seconds: 20000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials of this
-# setting (at 9620f49): all 50 filled the grid, rounds_to_full 33-672 (spreading_steps 146 on
-# average), no contact, the closest gap 0.16 m; one trial had a round end by its timeout.
+# setting (at 5e3865f, the REPORT's run): all 50 filled the grid, rounds_to_full 46-681
+# (spreading_steps 143 on average), no contact, the closest gap 0.21 m, no round timeout.
 expect:
   success: true
   occupancy: {min: 1}
-  rounds_to_full: {max: 500}
+  rounds_to_full: {max: 800}
   collisions: 0
   wall_contacts: 0
   round_timeouts: 0

@@ -45,8 +45,9 @@ stop:
   max_seconds: 20000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials of this
-# setting (at 9620f49): all 50 filled the grid, rounds_to_full 55-191 (spreading_steps 79.6 on
-# average), no contact, the closest surface gap 0.11 m.
+# setting (at 5e3865f, the REPORT's run): all 50 filled the grid, rounds_to_full 54-171
+# (spreading_steps 80.0 on average), no contact, the closest surface gap 0.27 m, no round
+# timeout.
 expect:
   success: true
   occupancy: {min: 1}
