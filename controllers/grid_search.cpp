@@ -277,31 +277,20 @@ void SearchAlgorithm::Observe(const engine::Snapshot& snapshot, std::span<Agent*
     seconds_to_stop_ = snapshot.time_s;
     path_to_stop_m_ = 0.0;
     for (const auto& v : snapshot.vehicles) path_to_stop_m_ += v.path_length_m;
+    // the stop can come at a round start, after the last agents' grids were reconciled but
+    // before another round end would measure them: the grids are measured as the run ends
+    const SearchAgent* reference = nullptr;
+    for (size_t i = 0; i < agents.size() && reference == nullptr; ++i) {
+      const bool alive = i < snapshot.vehicles.size() && snapshot.vehicles[i].alive;
+      if (alive) reference = dynamic_cast<const SearchAgent*>(agents[i]);
+    }
+    MeasureGrids(snapshot, agents, reference);
   }
 }
 
-void SearchAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Agent* const> agents,
-                               std::vector<double>& row) {
-  Observe(snapshot, agents);
-
-  // union of the vertices the agents arrived at, and revisits
-  arrivals_seen_.resize(agents.size(), 0);
-  const SearchAgent* reference = nullptr;
-  uint64_t widened = 0;
-  for (size_t i = 0; i < agents.size(); ++i) {
-    const auto* agent = dynamic_cast<const SearchAgent*>(agents[i]);
-    if (agent == nullptr) continue;
-    const auto arrivals = agent->arrivals();
-    for (size_t a = arrivals_seen_[i]; a < arrivals.size(); ++a) {
-      if (visits_[arrivals[a]]++ > 0) ++revisits_;
-    }
-    arrivals_seen_[i] = arrivals.size();
-    const bool alive = i < snapshot.vehicles.size() && snapshot.vehicles[i].alive;
-    if (alive && reference == nullptr) reference = agent;
-    widened += agent->widened();
-  }
-  agents_widened_ = widened;
-
+void SearchAlgorithm::MeasureGrids(const engine::Snapshot& snapshot,
+                                   std::span<Agent* const> agents,
+                                   const SearchAgent* reference) {
   // agents without a grid (continuous Lévy) have no consensus: their search starts at once
   if (reference != nullptr && !reference->uses_grid() && consensus_rounds_ < 0) {
     consensus_rounds_ = 0;
@@ -330,6 +319,31 @@ void SearchAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Agent
       if (consensus_rounds_ < 0) consensus_rounds_ = static_cast<int64_t>(snapshot.round);
     }
   }
+}
+
+void SearchAlgorithm::EndRound(const engine::Snapshot& snapshot, std::span<Agent* const> agents,
+                               std::vector<double>& row) {
+  Observe(snapshot, agents);
+
+  // union of the vertices the agents arrived at, and revisits
+  arrivals_seen_.resize(agents.size(), 0);
+  const SearchAgent* reference = nullptr;
+  uint64_t widened = 0;
+  for (size_t i = 0; i < agents.size(); ++i) {
+    const auto* agent = dynamic_cast<const SearchAgent*>(agents[i]);
+    if (agent == nullptr) continue;
+    const auto arrivals = agent->arrivals();
+    for (size_t a = arrivals_seen_[i]; a < arrivals.size(); ++a) {
+      if (visits_[arrivals[a]]++ > 0) ++revisits_;
+    }
+    arrivals_seen_[i] = arrivals.size();
+    const bool alive = i < snapshot.vehicles.size() && snapshot.vehicles[i].alive;
+    if (alive && reference == nullptr) reference = agent;
+    widened += agent->widened();
+  }
+  agents_widened_ = widened;
+
+  MeasureGrids(snapshot, agents, reference);
 
   // what Draw shows: visited vertices and, on a frozen grid, the vacant region vertices
   drawn_visited_m_.clear();

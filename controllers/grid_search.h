@@ -196,6 +196,10 @@ class SearchAlgorithm : public Algorithm {
  private:
   /// Per tick: true target state, stops judged against it, the run's stop.
   void Observe(const engine::Snapshot& snapshot, std::span<Agent* const> agents);
+  /// consensus_rounds_, grid_mismatch_m_ and grid_adoptions_ from the agents' grids now,
+  /// measured against reference's (the first live agent's); nullptr measures nothing.
+  void MeasureGrids(const engine::Snapshot& snapshot, std::span<Agent* const> agents,
+                    const SearchAgent* reference);
 
   RunContext run_;
   AgentFactory factory_;

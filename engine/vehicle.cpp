@@ -148,14 +148,27 @@ std::vector<Pose> PlaceVehicles(const WorldConfig& config) {
       throw std::invalid_argument("placement: the box does not meet the region");
     }
     const bool spaced = pc.min_spacing_m > 0.0;
+    const bool connected = pc.connected_within_m > 0.0;
     SpacingGrid grid(box, spaced ? pc.min_spacing_m : 1.0, spaced ? n : 0);
+    // within connected_within_m of a vehicle placed before i (a linear scan: the option is for
+    // the small fleets whose consensus needs a connected start)
+    const auto joins = [&](const Vec3& p, uint32_t i) {
+      if (!connected || i == 0) return true;
+      for (uint32_t j = 0; j < i; ++j) {
+        if (Distance(p, poses[j].position_m) <= pc.connected_within_m) return true;
+      }
+      return false;
+    };
     for (uint32_t i = 0; i < n; ++i) {
       Vec3 p = rng.InBox(box);
-      for (int redraw = 0; spaced && !grid.Free(p); ++redraw) {
+      for (int redraw = 0; (spaced && !grid.Free(p)) || !joins(p, i); ++redraw) {
         if (redraw == kMaxPlacementRedraws) {
-          throw std::invalid_argument("placement: cannot keep min_spacing_m = " +
-                                      std::to_string(pc.min_spacing_m) + " for vehicle " +
-                                      std::to_string(i));
+          throw std::invalid_argument(
+              "placement: cannot keep min_spacing_m = " + std::to_string(pc.min_spacing_m) +
+              (connected ? " within connected_within_m = " +
+                               std::to_string(pc.connected_within_m) + " of another"
+                         : std::string()) +
+              " for vehicle " + std::to_string(i));
         }
         p = rng.InBox(box);
       }

@@ -17,6 +17,9 @@ struct PlacementConfig {
   Box box{{0, 0, 0}, {10, 10, 10}};  ///< kUniformBox: positions drawn uniformly in here
   std::vector<Vec3> positions_m;     ///< kList: one per vehicle
   double min_spacing_m = 0.0;        ///< kUniformBox: redraw a point closer than this to another
+  /// kUniformBox, > 0: redraw a vehicle's point until it lies within this of an earlier vehicle,
+  /// so that the disk graph at this range starts connected (a connected random deployment)
+  double connected_within_m = 0.0;
   bool random_heading = true;        ///< yaw uniform in (−π, π]; pitch 0
   double yaw_rad = 0.0;              ///< used when random_heading is false
   std::vector<double> headings_rad;  ///< kList, random_heading false: one yaw per vehicle, or empty

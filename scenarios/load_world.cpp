@@ -114,7 +114,8 @@ void LoadVehicles(const Section& root, engine::WorldConfig& world) {
 
   // placement
   const Section p =
-      s.Child("placement", {"kind", "box", "positions", "min_spacing", "heading"});
+      s.Child("placement",
+              {"kind", "box", "positions", "min_spacing", "connected_within", "heading"});
   auto& placement = world.placement;
   const bool has_list = p.Has("positions");
   const std::string kind = p.Choice("kind", has_list ? "list" : "uniform", {"uniform", "list"});
@@ -122,8 +123,8 @@ void LoadVehicles(const Section& root, engine::WorldConfig& world) {
   constexpr uint64_t kMaxVehicles = 1000000;
   if (kind == "list") {
     if (!has_list) p.Fail("positions", "missing (kind: list needs positions)");
-    if (p.Has("box") || p.Has("min_spacing")) {
-      p.Fail(p.Has("box") ? "box" : "min_spacing", "only used with kind: uniform");
+    for (const char* key : {"box", "min_spacing", "connected_within"}) {
+      if (p.Has(key)) p.Fail(key, "only used with kind: uniform");
     }
     placement.kind = engine::PlacementConfig::Kind::kList;
     placement.positions_m =
@@ -171,6 +172,14 @@ void LoadVehicles(const Section& root, engine::WorldConfig& world) {
       p.Fail("min_spacing", "must be at least the safety distance 2·radius + "
                             "guidance.separation_margin = " + Short(safety_m) + " m" +
                                 Got(p.Value("min_spacing")));
+    }
+    if (p.Has("connected_within")) {
+      placement.connected_within_m = p.Number("connected_within", 0.0, Positive());
+      if (placement.connected_within_m < placement.min_spacing_m) {
+        p.Fail("connected_within", "must be at least min_spacing = " +
+                                       Short(placement.min_spacing_m) + " m" +
+                                       Got(p.Value("connected_within")));
+      }
     }
     // random sequential packing in 3D jams near 38 % volume fraction; warn well before
     const double volume = placement.box.Volume();

@@ -23,6 +23,8 @@
 //   vehicles.placement.positions          [[x, y, z], ...], count long (kind list)
 //   vehicles.placement.min_spacing        number >= the safety distance 2·radius + separation_margin
 //                                                                      the safety distance
+//   vehicles.placement.connected_within   number >= min_spacing m: each (none)
+//                                         vehicle starts this near an earlier one
 //   vehicles.placement.heading            random | yaw in rad          random
 //   comms.range                           number > 0 m (R_c)           100
 //   comms.loss                            number in [0, 1]             0

@@ -1,10 +1,12 @@
 # Communication range and search time (thesis ch. 3): 6 quadrotors, 2 targets, the truncated
 # octahedral grid. The thesis compares R_c/3, R_c and 3R_c: search time falls as R_c grows, up to
 # a point. This file is the R_c = 60 m variant; the other two are the same run with
-#   --set comms.range=20    (R_c/3: just above the 17.9 m TO neighbours need; a sparse graph, so
-#                            the grid consensus may not converge; agents on different grids
-#                            then share targets but not visited vertices)
+#   --set comms.range=20    (R_c/3: just above the 17.9 m TO neighbours need; a sparse graph)
 #   --set comms.range=180   (3R_c: the whole 80 m region in range)
+# The grid consensus needs a connected network (the thesis's connectivity assumption, ch. 3), so
+# every variant starts from the same deployment, connected at 20 m: each vehicle is drawn within
+# 20 m of an earlier one. Drawn uniformly instead, 6 vehicles in 80 m are mostly split at 20 m;
+# each part then agrees on its own grid, and a part that finds both targets alone stops there.
 # Run it:  swarm3d run scenarios/search_comm_range.yaml --set comms.range=20
 name: search_comm_range
 seed: 1
@@ -19,6 +21,7 @@ vehicles:
   placement:
     kind: uniform
     min_spacing: 4
+    connected_within: 20 # m: a connected start at the smallest R_c of the sweep
 
 comms:
   range: 60              # R_c, m: the middle variant

@@ -89,9 +89,21 @@ void CheckMotion(const Context& ctx, const YAML::Node& doc, const Scenario& s) {
 }
 
 void CheckPlacement(const Context& ctx, const YAML::Node& doc, const Scenario& s) {
+  const engine::PlacementConfig& p = s.world.placement;
+  if (p.connected_within_m > s.world.comms.range_m) {
+    ctx.Warn("vehicles.placement.connected_within: " + Short(p.connected_within_m) +
+             " m is more than comms.range = " + Short(s.world.comms.range_m) +
+             " m; the vehicles' network may start disconnected");
+  }
   try {
     (void)engine::PlaceVehicles(s.world);
   } catch (const std::invalid_argument&) {
+    if (p.connected_within_m > 0.0) {
+      FailAtPath(ctx, doc, "vehicles.placement.connected_within",
+                 "no vehicle " + Short(p.min_spacing_m) + " m from the others and within " +
+                     Short(p.connected_within_m) + " m of one of them could be drawn (trial " +
+                     std::to_string(s.world.trial) + "); raise it or lower min_spacing");
+    }
     const engine::Vec3 box = s.world.placement.box.Size();
     FailAtPath(ctx, doc,
                Given(doc, "vehicles.placement.min_spacing") ? "vehicles.placement.min_spacing"

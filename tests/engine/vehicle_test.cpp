@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/rng.h"
 
@@ -121,6 +122,52 @@ TEST(PlaceVehicles, MinSpacingIsHonoured) {
     }
   }
   c.placement.min_spacing_m = 30.0;  // 300 points cannot be 30 m apart in a 19.5 m box
+  EXPECT_THROW(PlaceVehicles(c), std::invalid_argument);
+}
+
+// whether the disk graph of the poses at range_m is connected (breadth-first from vehicle 0)
+bool DiskGraphConnected(const std::vector<Pose>& poses, double range_m) {
+  std::vector<bool> reached(poses.size(), false);
+  std::vector<size_t> frontier{0};
+  reached[0] = true;
+  size_t count = 1;
+  while (!frontier.empty()) {
+    const size_t i = frontier.back();
+    frontier.pop_back();
+    for (size_t j = 0; j < poses.size(); ++j) {
+      if (!reached[j] && Distance(poses[i].position_m, poses[j].position_m) <= range_m) {
+        reached[j] = true;
+        ++count;
+        frontier.push_back(j);
+      }
+    }
+  }
+  return count == poses.size();
+}
+
+TEST(PlaceVehicles, ConnectedWithinStartsAConnectedNetwork) {
+  // 6 vehicles in an 80 m cube, as the R_c = 20 m search case: uniform draws are often split
+  WorldConfig c = PlacementWorld(6);
+  c.region = {{0, 0, 0}, {80, 80, 80}};
+  c.placement.box = c.region;
+  c.placement.min_spacing_m = 4.0;
+  int split = 0;
+  for (uint32_t trial = 0; trial < 20; ++trial) {
+    c.trial = trial;
+    c.placement.connected_within_m = 0.0;
+    split += DiskGraphConnected(PlaceVehicles(c), 20.0) ? 0 : 1;
+    c.placement.connected_within_m = 20.0;
+    const auto poses = PlaceVehicles(c);
+    EXPECT_TRUE(DiskGraphConnected(poses, 20.0)) << "trial " << trial;
+    for (size_t i = 0; i < poses.size(); ++i) {
+      for (size_t j = i + 1; j < poses.size(); ++j) {
+        EXPECT_GE(Distance(poses[i].position_m, poses[j].position_m), 4.0);
+      }
+    }
+  }
+  EXPECT_GT(split, 10);  // without the option most of these starts are not connected
+  // the first vehicle is drawn as without the option; a range below the spacing cannot be met
+  c.placement.connected_within_m = 2.0;
   EXPECT_THROW(PlaceVehicles(c), std::invalid_argument);
 }
 

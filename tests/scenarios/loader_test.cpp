@@ -311,6 +311,13 @@ TEST(LoaderErrors, PhysicallyImpossibleSpacingIsRefused) {
   EXPECT_EQ(ErrorOf("sensing: {proximity_range: 0.5}"),
             "scenarios/x.yaml:1: sensing.proximity_range: must be at least the safety distance "
             "2·radius + guidance.separation_margin = 0.9 m (got 0.5)");
+  EXPECT_EQ(ErrorOf("vehicles:\n  placement: {min_spacing: 4, connected_within: 3}\n"),
+            "scenarios/x.yaml:2: vehicles.placement.connected_within: must be at least "
+            "min_spacing = 4 m (got 3)");
+  EXPECT_EQ(ErrorOf("vehicles:\n  placement:\n    positions: [[1, 1, 1]]\n"
+                    "    connected_within: 5\n"),
+            "scenarios/x.yaml:4: vehicles.placement.connected_within: only used with kind: "
+            "uniform");
   // a grid whose vertices are closer than two vehicles can be: R_s = 0.5 m gives 0.58 m cubes
   EXPECT_NE(ErrorOf("sensing: {range: 0.5}\nalgorithm: {name: coverage, grid: cube}\n"), "");
   EXPECT_NE(ErrorOf("sensing: {range: 0.5}\nalgorithm: {name: coverage, grid: cube}\n").find(
