@@ -49,6 +49,7 @@ void SearchAgent::Reset(const AgentContext& context) {
   wall_margin_m_ = context.profile.radius_m + config_.guidance.arrival_tolerance_m;
   started_ = false;
   grid_fixed_ = false;
+  grid_settled_ = false;
   agreed_rounds_ = 0;
   grid_id_ = context.id.value;
   adoptions_ = 0;
@@ -113,10 +114,29 @@ void SearchAgent::StartRound(const Observation& observation, bool arrived) {
   // dropping the others' visited maps)
   bool just_frozen = false;
   if (config_.use_grid && !grid_fixed_) {
-    if (agreed_rounds_ < config_.agreement_rounds) {
+    // a neighbour that has frozen its grid ends this agent's consensus: its grid stands (the
+    // first by grid id, then seed, of those heard). Averaging on beside frozen neighbours can
+    // strand an agent between two of them whose seeds differ by more than the tolerance: both
+    // ends of a chain agree before its middle does, and the middle then never agrees
+    const SearchMessage* standing = nullptr;
+    for (const SearchMessage* s : messages) {
+      if (s->grid_fixed && (standing == nullptr || GridPrecedes(s->grid_id, s->grid_seed_m,
+                                                                standing->grid_id,
+                                                                standing->grid_seed_m))) {
+        standing = s;
+      }
+    }
+    if (standing != nullptr) {
+      grid_seed_m_ = standing->grid_seed_m;
+      grid_id_ = standing->grid_id;
+      agreed_rounds_ = config_.agreement_rounds;
+    } else if (agreed_rounds_ < config_.agreement_rounds) {
       // eq. cons4: p_i(k+1) = C[q_i(k)](p_i(k)), the nearest vertex of the grid of q_i(k)
-      current_ = lattice_.Nearest(position_m);
-      goal_m_ = GoalFor(current_);
+      // (held until the grid is frozen with consensus_motion: after_agreement)
+      if (config_.consensus_moves_each_round) {
+        current_ = lattice_.Nearest(position_m);
+        goal_m_ = GoalFor(current_);
+      }
       // eq. cons3: q_i(k+1) = (q_i(k) + Σ_j q_j(k)) / (1 + |N_i(k)|)
       std::vector<Vec3> seeds;
       for (const SearchMessage* s : messages) seeds.push_back(s->grid_seed_m);
@@ -136,11 +156,20 @@ void SearchAgent::StartRound(const Observation& observation, bool arrived) {
   }
 
   bool adopted = false;
+  const Vec3 seed_before_m = grid_seed_m_;
   for (const SearchMessage* s : messages) adopted = Merge(*s) || adopted;
   if (adopted) {
     // on the adopted grid: to its vertex nearest where the vehicle is
     current_ = lattice_.Nearest(position_m);
     goal_m_ = GoalFor(current_);
+  }
+  // settled: frozen before this round, unchanged by it, and every neighbour heard is on the
+  // same grid. Only a settled agent may stop, so that no stop comes between a rebase and the
+  // neighbours who would take it next round (the chain's two ends froze a little apart)
+  grid_settled_ = grid_fixed_ && !just_frozen && grid_seed_m_ == seed_before_m;
+  for (const SearchMessage* s : messages) {
+    const Vec3 off_m = s->grid_seed_m - lattice_.Position(lattice_.Nearest(s->grid_seed_m));
+    grid_settled_ = grid_settled_ && s->grid_fixed && Norm(off_m) <= config_.agreement_tolerance_m;
   }
 
   const bool searching = !config_.use_grid || (grid_fixed_ && !just_frozen && !adopted);
@@ -172,10 +201,14 @@ void SearchAgent::Start(const Vec3& position_m) {
 }
 
 bool SearchAgent::StopRuleMet() const {
+  // the stop rules belong to the second stage (the search on the common grid): an agent that
+  // knows every target before its grid is agreed and settled still finishes the consensus, so
+  // that a stop never leaves it on a grid of its own (the targets in view at the start, say)
+  if (config_.use_grid && !grid_settled_) return false;
   if (config_.stop_rule == StopRule::kKnownCount) {
     return known_targets_.size() >= config_.targets_total;
   }
-  return grid_fixed_ && !region_keys_.empty() && visited_count_ == region_keys_.size();
+  return !region_keys_.empty() && visited_count_ == region_keys_.size();
 }
 
 void SearchAgent::See(std::span<const TargetSighting> sightings) {
@@ -377,9 +410,11 @@ Summary SearchAlgorithm::Summarize() const {
   summary.emplace_back("path_length_to_stop_m", path_to_stop_m_);
   summary.emplace_back("rounds_to_find_all", rounds_to_find_all_);
   // the thesis's steps: search rounds after the common grid (the union stop less consensus)
-  summary.emplace_back("search_steps", rounds_to_find_all_ >= 0 && consensus_rounds_ >= 0
-                                           ? rounds_to_find_all_ - consensus_rounds_
-                                           : int64_t{-1});
+  // (0 when every target was seen before the grid was agreed)
+  summary.emplace_back("search_steps",
+                       rounds_to_find_all_ >= 0 && consensus_rounds_ >= 0
+                           ? std::max(rounds_to_find_all_ - consensus_rounds_, int64_t{0})
+                           : int64_t{-1});
   summary.emplace_back("seconds_to_find_all", seconds_to_find_all_);
   summary.emplace_back("first_detect_times_s", first_detect_s_);
   summary.emplace_back("vertices_visited", static_cast<int64_t>(visits_.size()));
@@ -437,6 +472,13 @@ std::vector<ParamSpec> SearchGridParams() {
   specs.push_back(NumberSpec("agreement_rounds", ParamKind::kInt, int64_t{3},
                              "consecutive agreed rounds before an agent freezes its grid", 1.0,
                              false));
+  ParamSpec motion =
+      Spec("consensus_motion", ParamKind::kChoice, std::string("each_round"),
+           "each_round = eq. cons4 as written (to the nearest vertex every consensus round); "
+           "after_agreement = hold the deployed position until the grid is frozen (keeps a "
+           "sparse network connected)");
+  motion.choices = {"each_round", "after_agreement"};
+  specs.push_back(motion);
   ParamSpec tolerance = Spec("arrival_tolerance_m", ParamKind::kNumber, 0.5,
                              "distance from a goal that counts as arrived, m");
   tolerance.min = 0;
@@ -460,6 +502,7 @@ SearchConfig SearchConfigFrom(const ParamSet& params, const RunContext& run) {
   RequireUsableGrid(config.grid, run);
   config.agreement_tolerance_m = params.Number("agreement_tolerance_m");
   config.agreement_rounds = static_cast<uint32_t>(params.Int("agreement_rounds"));
+  config.consensus_moves_each_round = params.Choice("consensus_motion") == "each_round";
   config.guidance.arrival_tolerance_m = params.Number("arrival_tolerance_m");
   config.targets_total = run.targets_total;
   return config;
@@ -468,7 +511,8 @@ SearchConfig SearchConfigFrom(const ParamSet& params, const RunContext& run) {
 std::vector<ParamWarning> KnownCountRemarks(const RunContext& run) {
   if (run.targets_total > 0) return {};
   return {{"targets.static.count",
-           "no targets: the stop rule known_count (every target found) is met at the start"}};
+           "no targets: the stop rule known_count (every target found) is met at once, as "
+           "soon as the grid is agreed"}};
 }
 
 Summary SearchLabels(const SearchConfig& config, const std::string& method) {
@@ -478,6 +522,9 @@ Summary SearchLabels(const SearchConfig& config, const std::string& method) {
   labels.emplace_back("grid", std::string(GridName(config.grid)));
   labels.emplace_back("neighbourhood", std::string(NeighbourhoodName(config.neighbourhood)));
   labels.emplace_back("vertex_set", std::string(VertexSetName(config.vertex_set)));
+  labels.emplace_back("consensus_motion", std::string(config.consensus_moves_each_round
+                                                          ? "each_round"
+                                                          : "after_agreement"));
   labels.emplace_back("stop_rule", std::string(StopRuleName(config.stop_rule)));
   return labels;
 }

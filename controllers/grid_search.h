@@ -55,9 +55,18 @@ struct SearchConfig {
   /// (0: the grid is frozen on the agent's own seed at once, for ideal harnesses).
   double agreement_tolerance_m = 0.05;
   uint32_t agreement_rounds = 3;
+  /// eq. cons4 as written: every consensus round the agent flies to the nearest vertex of its
+  /// current grid. false: it holds where it was deployed until its grid is frozen, so that the
+  /// network it was deployed in stays connected for the consensus (moves of up to R_s can break
+  /// links when R_c is near the grid's neighbour distance)
+  bool consensus_moves_each_round = true;
   uint32_t targets_total = 0;      ///< the known target count (scenario 1 of ch. 3)
   GuidanceParams guidance;
 };
+
+/// The grid that stands when two frozen grids meet: the lower grid id (the lowest vehicle id
+/// that went into its consensus), then the lower seed.
+bool GridPrecedes(uint32_t id_a, const Vec3& a, uint32_t id_b, const Vec3& b);
 
 /// A search agent: consensus on the grid, knowledge merging, guidance and the stop rules.
 /// Subclasses choose the next goal (PickNextGoal).
@@ -141,6 +150,7 @@ class SearchAgent : public Agent {
   Guidance guidance_;
   bool started_ = false;
   bool grid_fixed_ = false;
+  bool grid_settled_ = false;  ///< frozen, unchanged this round, every neighbour on the same grid
   uint32_t agreed_rounds_ = 0;
   uint32_t grid_id_ = 0;
   uint32_t adoptions_ = 0;

@@ -13,12 +13,11 @@ namespace {
 // origins closer than this fraction of R_s index the same vertices (no key conversion needed)
 constexpr double kSameGridFraction = 0.1;
 
-// the grid that stands when two meet: the lower grid id, then the lower seed
-bool Precedes(uint32_t id_a, const Vec3& a, uint32_t id_b, const Vec3& b) {
+}  // namespace
+
+bool GridPrecedes(uint32_t id_a, const Vec3& a, uint32_t id_b, const Vec3& b) {
   return std::tie(id_a, a.x, a.y, a.z) < std::tie(id_b, b.x, b.y, b.z);
 }
-
-}  // namespace
 
 void SearchAgent::FreezeGrid() {
   lattice_ = Lattice(config_.grid, context_.sensing_range_m, GridFrame{grid_seed_m_});
@@ -94,7 +93,7 @@ bool SearchAgent::Merge(const SearchMessage& message) {
   for (const KnownTarget& t : message.targets) known_targets_.emplace(t.id.value, t.position_m);
   if (!config_.use_grid || !grid_fixed_ || !message.grid_fixed) return false;
   const bool theirs_first =
-      Precedes(message.grid_id, message.grid_seed_m, grid_id_, grid_seed_m_);
+      GridPrecedes(message.grid_id, message.grid_seed_m, grid_id_, grid_seed_m_);
   // the same grid up to a small offset, or shifted by a lattice vector: the standing one is
   // taken exactly, and then the sender's keys name this agent's vertices
   const Vec3 offset_m =

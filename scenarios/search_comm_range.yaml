@@ -5,8 +5,10 @@
 #   --set comms.range=180   (3R_c: the whole 80 m region in range)
 # The grid consensus needs a connected network (the thesis's connectivity assumption, ch. 3), so
 # every variant starts from the same deployment, connected at 20 m: each vehicle is drawn within
-# 20 m of an earlier one. Drawn uniformly instead, 6 vehicles in 80 m are mostly split at 20 m;
-# each part then agrees on its own grid, and a part that finds both targets alone stops there.
+# 20 m of an earlier one, and holds there until its grid is frozen (consensus_motion:
+# after_agreement; eq. cons4's moves of up to R_s would break links at 20 m). Drawn uniformly
+# instead, 6 vehicles in 80 m are mostly split at 20 m: each part agrees on its own grid, and a
+# part that finds both targets alone stops there, on its own grid.
 # Run it:  swarm3d run scenarios/search_comm_range.yaml --set comms.range=20
 name: search_comm_range
 seed: 1
@@ -39,6 +41,7 @@ algorithm:
   grid: truncated_octahedron
   neighbourhood: face
   vertex_set: inside     # the thesis's V∩M, widened to the cells beyond once all visited
+  consensus_motion: after_agreement   # to the grid once it is agreed (see the top)
   stop_rule: known_count
 
 stop:

@@ -195,6 +195,70 @@ TEST(GridSearchAgentTest, MergesVisitedVerticesAndTargetsFromNeighbours) {
   EXPECT_EQ(sent->targets[0].id.value, 4u);
 }
 
+// A neighbour that has frozen its grid ends the consensus: the agent takes that grid as it
+// stands. Averaging on could strand the middle of a chain whose two ends froze 0.22 m apart
+// (R_c = 20 m search case, trial 7: the middle agents never agreed, 1500 rounds).
+TEST(GridSearchAgentTest, AnAgentBesideAFrozenNeighbourTakesItsGrid) {
+  GridSearchAgent agent(Config(StopRule::kKnownCount, 1, 3));
+  agent.Reset(Context(4));
+  Driver drive{agent, {20, 20, 20}};
+  drive.Round();
+  auto frozen = std::make_shared<SearchMessage>();
+  frozen->grid_seed_m = {23.7, 18.1, 20.4};
+  frozen->grid_id = 2;
+  frozen->grid_fixed = true;
+  auto other = std::make_shared<SearchMessage>();  // still averaging: no say
+  other->grid_seed_m = {10, 10, 10};
+  other->grid_id = 0;
+  std::vector<Message> inbox = {MessageFrom(5, other), MessageFrom(2, frozen)};
+  drive.ArriveAndRound(inbox);
+  EXPECT_TRUE(agent.grid_fixed());
+  EXPECT_EQ(agent.lattice().frame().origin_m, frozen->grid_seed_m);
+  EXPECT_EQ(agent.grid_id(), 2u);
+  // of two frozen neighbours the first by grid id stands
+  GridSearchAgent second(Config(StopRule::kKnownCount, 1, 3));
+  second.Reset(Context(4));
+  Driver d2{second, {20, 20, 20}};
+  d2.Round();
+  auto lower = std::make_shared<SearchMessage>(*frozen);
+  lower->grid_seed_m = {23.5, 18.3, 20.4};
+  lower->grid_id = 1;
+  inbox = {MessageFrom(2, frozen), MessageFrom(1, lower)};
+  d2.ArriveAndRound(inbox);
+  EXPECT_EQ(second.lattice().frame().origin_m, lower->grid_seed_m);
+}
+
+// The stop rules belong to the search on an agreed grid: an agent that knows every target during
+// the consensus finishes it, and an agent whose neighbours are not yet on its grid waits for them
+// (else the run could end between a rebase and the neighbours who would take it).
+TEST(GridSearchAgentTest, AStopWaitsForASettledGrid) {
+  GridSearchAgent agent(Config(StopRule::kKnownCount, 1, 3));
+  agent.Reset(Context(3));
+  Driver drive{agent, {20, 20, 20}};
+  const TargetSighting seen[] = {{TargetId{0}, {21, 20, 20}}};
+  EXPECT_FALSE(drive.Round({}, seen).done);  // the target is in view at the start
+  auto near = std::make_shared<SearchMessage>();
+  near->grid_seed_m = {20.01, 20, 20};
+  near->grid_id = 3;
+  std::vector<Message> inbox = {MessageFrom(4, near)};
+  int rounds = 0;
+  while (!agent.grid_fixed() && rounds < 10) {
+    EXPECT_FALSE(drive.ArriveAndRound(inbox).done) << "stopped during the consensus";
+    ++rounds;
+  }
+  ASSERT_TRUE(agent.grid_fixed());
+  // frozen: a neighbour on a grid 0.2 m off, which stands (lower id), is taken first
+  auto standing = std::make_shared<SearchMessage>();
+  standing->grid_seed_m = agent.lattice().frame().origin_m + Vec3{0.2, 0, 0};
+  standing->grid_id = 1;
+  standing->grid_fixed = true;
+  inbox = {MessageFrom(1, standing)};
+  EXPECT_FALSE(drive.ArriveAndRound(inbox).done);
+  EXPECT_EQ(agent.lattice().frame().origin_m, standing->grid_seed_m);
+  // the next round every neighbour is on its grid: it stops
+  EXPECT_TRUE(drive.ArriveAndRound(inbox).done);
+}
+
 // Parts of the network that agreed out of range of each other meet on different grids: the one
 // whose grid has the higher id adopts the other's, with the sender's visited map only (its own
 // vertices of the old grid name cells of a grid nobody else uses), and flies to its new grid.
@@ -273,8 +337,11 @@ TEST(GridSearchAgentTest, KnownCountStopsOnlyOnItsOwnKnowledge) {
   const TargetSighting seen[] = {{TargetId{0}, {31, 30, 30}}};
   EXPECT_FALSE(drive.ArriveAndRound({}, seen).done);
   EXPECT_FALSE(drive.ArriveAndRound().done);
-  // the second target is known only once a neighbour's message says so
+  // the second target is known only once a neighbour's message says so (a neighbour on the
+  // same grid: one on another would hold the stop until the grids agree)
   auto message = std::make_shared<SearchMessage>();
+  message->grid_seed_m = {30, 30, 30};
+  message->grid_fixed = true;
   message->targets.push_back({TargetId{1}, {5, 5, 5}});
   std::vector<Message> inbox = {MessageFrom(3, message)};
   const Decision d = drive.ArriveAndRound(inbox);
@@ -433,10 +500,15 @@ TEST(SearchAlgorithmTest, JudgesStopsAgainstTheTrueTargets) {
   ASSERT_EQ(row.size(), algorithm->MetricColumns().size());
   EXPECT_FALSE(algorithm->Finished());
 
-  // the agent is told of a target the world does not count as found: a wrong stop
+  // the agent is told of a target the world does not count as found: a wrong stop (by a
+  // neighbour with a frozen grid, which the agent takes, then stops on once it is settled)
   auto message = std::make_shared<SearchMessage>();
+  message->grid_seed_m = {30, 30, 30};
+  message->grid_fixed = true;
   message->targets.push_back({TargetId{0}, {1, 1, 1}});
   std::vector<Message> inbox = {MessageFrom(1, message)};
+  drive.ArriveAndRound(inbox);
+  EXPECT_FALSE(search->done());
   drive.ArriveAndRound(inbox);
   row.clear();
   algorithm->EndRound(snapshot, agents, row);

@@ -176,8 +176,11 @@ TEST(LevySearchAgentTest, StopsWhenItKnowsEveryTarget) {
   o.round_start = false;
   o.sightings = seen;
   EXPECT_FALSE(agent.Step(o).done);
-  // the other target arrives in a neighbour's broadcast (law2 on merged knowledge)
+  // the other target arrives in a neighbour's broadcast (law2 on merged knowledge), from a
+  // neighbour on the same grid
   auto message = std::make_shared<SearchMessage>();
+  message->grid_seed_m = {30, 30, 30};
+  message->grid_fixed = true;
   message->targets.push_back({TargetId{0}, {3, 3, 3}});
   const Message inbox[] = {{VehicleId{2}, message}};
   o.round = 2;
