@@ -324,6 +324,10 @@ void SearchAlgorithm::Observe(const engine::Snapshot& snapshot, std::span<Agent*
 void SearchAlgorithm::MeasureGrids(const engine::Snapshot& snapshot,
                                    std::span<Agent* const> agents,
                                    const SearchAgent* reference) {
+  if (reference != nullptr) {
+    uses_grid_ = reference->uses_grid();
+    grid_tolerance_m_ = reference->agreement_tolerance_m();
+  }
   // agents without a grid (continuous Lévy) have no consensus: their search starts at once
   if (reference != nullptr && !reference->uses_grid() && consensus_rounds_ < 0) {
     consensus_rounds_ = 0;
@@ -420,6 +424,9 @@ Summary SearchAlgorithm::Summarize() const {
   summary.emplace_back("vertices_visited", static_cast<int64_t>(visits_.size()));
   summary.emplace_back("revisits", static_cast<int64_t>(revisits_));
   summary.emplace_back("grid_mismatch_m", grid_mismatch_m_);
+  // every live agent ended on one grid, within the agreement tolerance (no grid: true)
+  summary.emplace_back("grids_agreed", !uses_grid_ || (grid_mismatch_m_ >= 0.0 &&
+                                                       grid_mismatch_m_ <= grid_tolerance_m_));
   summary.emplace_back("grid_adoptions", static_cast<int64_t>(grid_adoptions_));
   summary.emplace_back("agents_widened", static_cast<int64_t>(agents_widened_));
   return summary;

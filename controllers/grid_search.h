@@ -83,6 +83,7 @@ class SearchAgent : public Agent {
   bool grid_fixed() const { return grid_fixed_; }
   /// Whether the agent searches on a grid (continuous Lévy agents do not, and agree on none).
   bool uses_grid() const { return config_.use_grid; }
+  double agreement_tolerance_m() const { return config_.agreement_tolerance_m; }
   /// The agent's current grid (for continuous agents: a fixed grid used for metrics only).
   const Lattice& lattice() const { return lattice_; }
   /// Vertices of the region in the frozen grid, ascending VertexKey (empty before the freeze).
@@ -235,6 +236,8 @@ class SearchAlgorithm : public Algorithm {
   /// how far the agents' grids are from one common grid at the last round end (−1 until every
   /// agent's grid is frozen)
   double grid_mismatch_m_ = -1.0;
+  double grid_tolerance_m_ = 0.0;  ///< the agents' agreement tolerance
+  bool uses_grid_ = true;          ///< false for the continuous Lévy flight (no consensus)
   int64_t consensus_rounds_ = -1;  ///< rounds until every live agent's grid was frozen
   uint64_t grid_adoptions_ = 0;    ///< grids adopted when parts that agreed apart met
   uint64_t agents_widened_ = 0;    ///< `inside` set: agents searching the gaps beyond V ∩ M

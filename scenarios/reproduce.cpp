@@ -23,6 +23,7 @@
 #include "scenarios/output_dir.h"
 #include "scenarios/plot.h"
 #include "scenarios/reproduce_cases.h"
+#include "scenarios/reproduce_text.h"
 #include "scenarios/runner.h"
 
 namespace swarm3d::scenarios {
@@ -262,6 +263,16 @@ std::string RunReproduce(const ReproduceSpec& spec) {
       r.extra = StatsOf(r.summary, x.extra_key);
       for (const TrialRecord& t : br.trials) {
         if (!t.ok) throw std::runtime_error(row.file + " trial " + std::to_string(t.trial) + " failed: " + t.error);
+        const double contacts = MetricOf(t, "collisions");
+        const double gap_m = MetricOf(t, "min_separation_m");
+        if (!std::isnan(contacts)) r.contacts += contacts;
+        if (!std::isnan(gap_m) && !(gap_m >= r.closest_gap_m)) r.closest_gap_m = gap_m;
+        r.timeout_trials += MetricOf(t, "round_timeouts") > 0 ? 1 : 0;
+        const double agreed = MetricOf(t, "grids_agreed");
+        if (!std::isnan(agreed)) {
+          ++r.grid_trials;
+          r.grids_agreed += agreed > 0 ? 1 : 0;
+        }
       }
       results.push_back(r);
     }
@@ -311,7 +322,9 @@ std::string RunReproduce(const ReproduceSpec& spec) {
       json.EndObject();
     }
     json.EndArray();
-    md += "\n" + x.remark(results) + "\n\n";
+    std::string remark = x.remark(results);
+    while (!remark.empty() && remark.back() == ' ') remark.pop_back();
+    md += "\n" + remark + " " + KeptRemark(results) + "\n\n";
     if (gnuplot && !x.plot.empty()) {
       const std::string err = PlotExperiment(x, results, plots);
       md += err.empty() ? "![" + x.title + "](plots/" + x.id + ".png)\n\n" : "_Plot: " + err + "_\n\n";

@@ -32,6 +32,12 @@ struct RowResult {
   Row row;
   VariantSummary summary;
   Stats rounds, seconds, extra;
+  // what the case's trials kept, counted trial by trial
+  double contacts = 0;            ///< vehicle-vehicle contact onsets, summed
+  double closest_gap_m = kNaN;    ///< the smallest min_separation_m
+  size_t timeout_trials = 0;      ///< trials with a round that ended by its timeout
+  size_t grid_trials = 0;         ///< trials that report grids_agreed (searches)
+  size_t grids_agreed = 0;        ///< of those, the trials that ended on one agreed grid
 };
 
 struct Experiment {

@@ -78,6 +78,29 @@ std::string OrderRemark(const std::vector<RowResult>& rows) {
   return text;
 }
 
+std::string KeptRemark(const std::vector<RowResult>& rows) {
+  size_t trials = 0, timeouts = 0, grid_trials = 0, agreed = 0;
+  double contacts = 0, gap_m = kNaN;
+  for (const RowResult& r : rows) {
+    trials += r.summary.trials;
+    contacts += r.contacts;
+    if (!std::isnan(r.closest_gap_m) && !(r.closest_gap_m >= gap_m)) gap_m = r.closest_gap_m;
+    timeouts += r.timeout_trials;
+    grid_trials += r.grid_trials;
+    agreed += r.grids_agreed;
+  }
+  std::string text = "Over the table's " + std::to_string(trials) + " trials the vehicles made " +
+                     Fmt(contacts) + " contact" + (contacts == 1 ? "" : "s");
+  if (!std::isnan(gap_m)) text += " (the closest surfaces came " + Fmt(gap_m) + " m apart)";
+  text += ", and " + std::to_string(timeouts) + " trial" + (timeouts == 1 ? "" : "s") +
+          " had a round end by its timeout.";
+  if (grid_trials > 0) {
+    text += " " + std::to_string(agreed) + " of " + std::to_string(grid_trials) +
+            " searches ended with every vehicle on one agreed grid (`grids_agreed`).";
+  }
+  return text;
+}
+
 // each case's mean steps against the thesis's figure, and whether that figure is inside our
 // interval
 std::string VersusThesis(const std::vector<RowResult>& rows) {

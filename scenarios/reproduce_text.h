@@ -31,6 +31,10 @@ std::string OrderRemark(const std::vector<RowResult>& rows);
 /// Each row's mean steps against the thesis's figure, and whether it is inside our interval.
 std::string VersusThesis(const std::vector<RowResult>& rows);
 
+/// What the table's trials kept, from their summaries: vehicle contacts, the closest gap, rounds
+/// ended by their timeout and, for searches, how many ended on one agreed grid.
+std::string KeptRemark(const std::vector<RowResult>& rows);
+
 /// A search experiment counted as the thesis counts it: search steps after the consensus to the
 /// union of first sightings, and the simulated seconds to find all.
 Experiment SearchExperiment(std::string id, std::string title, std::string claim,

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace swarm3d::controllers {
@@ -520,6 +521,57 @@ TEST(SearchAlgorithmTest, JudgesStopsAgainstTheTrueTargets) {
   }
   EXPECT_FALSE(stop_correct);
   EXPECT_EQ(algorithm->Draw(snapshot).headline, "targets 0/1");
+}
+
+bool SummaryBool(const Summary& summary, const std::string& key) {
+  for (const auto& [k, v] : summary) {
+    if (k == key) return std::get<bool>(v);
+  }
+  ADD_FAILURE() << "no " << key;
+  return false;
+}
+
+TEST(SearchAlgorithmTest, GridsAgreeOnlyWhenEveryAgentEndsOnOneGrid) {
+  RunContext run;
+  run.targets_total = 1;
+  const AlgorithmInfo info = GridSearchAlgorithmInfo();
+  auto algorithm = info.make(DefaultParams(info.params), run);
+  auto a = algorithm->MakeAgent(VehicleId{0});
+  auto b = algorithm->MakeAgent(VehicleId{1});
+  a->Reset(Context(0));
+  b->Reset(Context(1));
+  auto* sa = dynamic_cast<SearchAgent*>(a.get());
+  auto* sb = dynamic_cast<SearchAgent*>(b.get());
+  Driver da{*sa, {20, 20, 20}};
+  Driver db{*sb, {43.3, 21.7, 38.1}};
+  // out of each other's hearing, each agrees with itself on its own seed
+  da.Round();
+  db.Round();
+  for (int k = 0; k < 3; ++k) {
+    da.ArriveAndRound();
+    db.ArriveAndRound();
+  }
+  ASSERT_TRUE(sa->grid_fixed() && sb->grid_fixed());
+  Snapshot snapshot;
+  snapshot.vehicles.resize(2);
+  snapshot.targets.push_back(TargetState{});
+  Agent* agents[] = {a.get(), b.get()};
+  std::vector<double> row;
+  snapshot.round = 4;
+  algorithm->EndRound(snapshot, agents, row);
+  EXPECT_FALSE(SummaryBool(algorithm->Summarize(), "grids_agreed"));
+  // they meet: the grid with the lower id stands, and both are then on it
+  auto from_a = std::make_shared<SearchMessage>();
+  from_a->grid_seed_m = sa->lattice().frame().origin_m;
+  from_a->grid_id = sa->grid_id();
+  from_a->grid_fixed = true;
+  std::vector<Message> inbox = {MessageFrom(0, from_a)};
+  db.ArriveAndRound(inbox);
+  EXPECT_EQ(sb->adoptions(), 1u);
+  row.clear();
+  snapshot.round = 5;
+  algorithm->EndRound(snapshot, agents, row);
+  EXPECT_TRUE(SummaryBool(algorithm->Summarize(), "grids_agreed"));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The reproduce report's statistics (Welch's interval, the delta method's percentage) and the
 // remarks under its tables, which must follow the measured rows rather than a template.
 #include "scenarios/reproduce_cases.h"
+#include "scenarios/reproduce_text.h"
 
 #include <gtest/gtest.h>
 
@@ -153,6 +154,28 @@ TEST(ReproduceRemarkTest, LevyReadingsCompareEachReadingWithItsMethodsScenarioRe
   EXPECT_NE(text.find("grid normal: any vertex +0 steps [-0.567, 0.567], not told apart"),
             std::string::npos)
       << text;
+}
+
+TEST(ReproduceRemarkTest, KeptRemarkCountsWhatEveryTrialOfTheTableKept) {
+  const Row row{"case", "x.yaml"};
+  RowResult a = Measured(row, "search_steps", Around(20, 1, 50));
+  RowResult b = Measured(row, "search_steps", Around(30, 1, 50));
+  a.closest_gap_m = 0.31;
+  b.closest_gap_m = 0.165;
+  b.contacts = 1;
+  b.timeout_trials = 2;
+  a.grid_trials = b.grid_trials = 50;
+  a.grids_agreed = 50;
+  b.grids_agreed = 49;
+  const std::string text = KeptRemark({a, b});
+  EXPECT_EQ(text,
+            "Over the table's 100 trials the vehicles made 1 contact (the closest surfaces came "
+            "0.165 m apart), and 2 trials had a round end by its timeout. 99 of 100 searches "
+            "ended with every vehicle on one agreed grid (`grids_agreed`).")
+      << text;
+  // a table without searches says nothing of grids
+  a.grid_trials = b.grid_trials = 0;
+  EXPECT_EQ(KeptRemark({a, b}).find("grid"), std::string::npos);
 }
 
 }  // namespace
