@@ -260,21 +260,45 @@ Experiment CommRangeExperiment() {
        kNaN,
        "fastest, gain levels off",
        kNaN,
+       ""},
+      // the sweep's deployment against the uniform one, where R_c = 60 m still connects it
+      {"R_c = 60 m, uniform start",
+       "search_comm_range.yaml",
+       {"comms.range=60", "vehicles.placement={kind: uniform, min_spacing: 4}"},
+       kNaN,
+       "",
+       kNaN,
        ""}};
   x.remark = [](const std::vector<RowResult>& rows) {
     std::string text;
-    for (size_t i = 1; i < rows.size(); ++i) {
+    constexpr size_t kSweep = 3;  // the R_c rows; the last row is the uniform-start control
+    for (size_t i = 1; i < kSweep && i < rows.size(); ++i) {
       const Interval d = Difference(rows[i - 1].rounds, rows[i].rounds);
       if (!d.ok) continue;
       text += "From " + rows[i - 1].row.label + " to " + rows[i].row.label + " the search saves " +
               Fmt(d.mean) + " steps [" + Fmt(d.low) + ", " + Fmt(d.high) + "]" +
               (d.low > 0.0 ? "" : ", not told apart from none") + ". ";
     }
-    const Stats c20 = StatsOf(rows[0].summary, "consensus_rounds");
-    const Stats c180 = StatsOf(rows.back().summary, "consensus_rounds");
+    if (rows.size() <= kSweep) return text;
+    const RowResult& r20 = rows[0];
+    const RowResult& r180 = rows[kSweep - 1];
+    const Stats c20 = StatsOf(r20.summary, "consensus_rounds");
+    const Stats c180 = StatsOf(r180.summary, "consensus_rounds");
     if (Known(c20) && Known(c180)) {
       text += "The consensus took " + Fmt(c20.mean) + " rounds at 20 m and " + Fmt(c180.mean) +
-              " at 180 m (not in the steps). ";
+              " at 180 m (not in the steps); in simulated seconds, consensus included, 20 m "
+              "takes " + Fmt(r20.seconds.mean) + " s and 180 m " + Fmt(r180.seconds.mean) +
+              " s. ";
+    }
+    text += "The three start from one deployment, connected at 20 m (each vehicle drawn within "
+            "20 m of an earlier one, `vehicles.placement.connected_within`), because the "
+            "consensus needs a connected network: drawn uniformly in the 80 m cube, 6 vehicles "
+            "are mostly split at 20 m and the parts agree on different grids. ";
+    const Interval start = Difference(rows[1].rounds, rows[kSweep].rounds);
+    if (start.ok) {
+      text += "At 60 m the uniform start (last row) searches " + Fmt(start.mean) + " steps [" +
+              Fmt(start.low) + ", " + Fmt(start.high) + "] fewer than the connected one" +
+              (start.low > 0.0 || start.high < 0.0 ? "" : ", not told apart from none") + ". ";
     }
     return text;
   };
