@@ -480,11 +480,16 @@ TEST(GridSearchAgentTest, TheInsideSetWidensToTheGapsItLeavesAndSeesEveryPoint) 
   EXPECT_GT(worst, kSensingM);
 }
 
-TEST(SearchAlgorithmTest, JudgesStopsAgainstTheTrueTargets) {
+// the grid search algorithm with its default parameters, for a run with one target
+std::unique_ptr<Algorithm> OneTargetGridSearch() {
   RunContext run;
   run.targets_total = 1;
   const AlgorithmInfo info = GridSearchAlgorithmInfo();
-  auto algorithm = info.make(DefaultParams(info.params), run);
+  return info.make(DefaultParams(info.params), run);
+}
+
+TEST(SearchAlgorithmTest, JudgesStopsAgainstTheTrueTargets) {
+  auto algorithm = OneTargetGridSearch();
   auto agent = algorithm->MakeAgent(VehicleId{0});
   agent->Reset(Context());
   auto* search = dynamic_cast<SearchAgent*>(agent.get());
@@ -532,10 +537,7 @@ bool SummaryBool(const Summary& summary, const std::string& key) {
 }
 
 TEST(SearchAlgorithmTest, GridsAgreeOnlyWhenEveryAgentEndsOnOneGrid) {
-  RunContext run;
-  run.targets_total = 1;
-  const AlgorithmInfo info = GridSearchAlgorithmInfo();
-  auto algorithm = info.make(DefaultParams(info.params), run);
+  auto algorithm = OneTargetGridSearch();
   auto a = algorithm->MakeAgent(VehicleId{0});
   auto b = algorithm->MakeAgent(VehicleId{1});
   a->Reset(Context(0));
