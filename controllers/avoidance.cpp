@@ -34,12 +34,6 @@ constexpr double kOncomingFloor = 0.1;
 constexpr double kSameWayCos = 0.5;
 // walls are avoided over this many avoidance horizons (nothing reciprocates)
 constexpr double kWallHorizons = 2.0;
-// a vehicle that can stop may close on a wall at the speed it can still brake from within the
-// room left, v_n ≤ √(2·share·a_max·room) (the stopping-distance barrier of braking-based
-// collision avoidance; cf. Ames et al., "Control barrier function based quadratic programs",
-// IEEE TAC 2017), with this share of its acceleration kept for the braking: the horizon law
-// alone (v_n ≤ room/2τ) makes the last metres to a goal by a wall an exponential crawl
-constexpr double kWallBrakeShare = 0.5;
 // speed along the heading judges a plane kept when it is broken by less than this, m/s: a
 // vehicle held exactly at a wall's clearance (where guidance puts goals near walls) has a plane
 // asking it to part at 1e-13 m/s, which a heading a hair toward the wall cannot give at any speed
@@ -190,14 +184,9 @@ size_t Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) co
     const double clearance_m = profile_.radius_m + WallClearance();
     const double room_m = w.distance_m - clearance_m;
     // ⟨n, v⟩ ≥ −room/τ: approach the wall no faster than it can be reached within the horizon
-    // (or, a vehicle that can stop, than it can brake from within the room);
     // inside the clearance already: back off within the parting time
-    double limit_m_s = room_m >= 0.0 ? -room_m / (kWallHorizons * horizon_s_)
-                                     : -room_m / std::max(dt_s_, kPartingHorizons * horizon_s_);
-    if (room_m >= 0.0 && profile_.v_min_m_s <= 0.0) {
-      limit_m_s = std::min(limit_m_s,
-                           -std::sqrt(2.0 * kWallBrakeShare * profile_.a_max_m_s2 * room_m));
-    }
+    const double limit_m_s = room_m >= 0.0 ? -room_m / (kWallHorizons * horizon_s_)
+                                           : -room_m / std::max(dt_s_, kPartingHorizons * horizon_s_);
     planes_.push_back({w.inward_normal * limit_m_s, w.inward_normal});
   }
   // other vehicles: reciprocal, each takes half of the avoidance (ORCA); those within the keep-out
