@@ -114,6 +114,20 @@ TEST(Validate, RefusesAPlacementThatCannotExistAtLoad) {
             std::string::npos) << e;
 }
 
+TEST(Validate, RefusesAConnectedPlacementThatCannotBeDrawnAndWarnsPastTheRange) {
+  // within 4.001 m of another but 4 m from every other: a shell too thin to be hit
+  const std::string e = ErrorOf("search_comm_range.yaml",
+                                {"vehicles.placement.connected_within=4.001"});
+  EXPECT_NE(e.find("vehicles.placement.connected_within: no vehicle 4 m from the others and "
+                   "within 4.001 m of one of them could be drawn"),
+            std::string::npos)
+      << e;
+  // connected at 20 m but hearing only 10 m: the network may start split
+  EXPECT_NE(WarningsOf("search_comm_range.yaml", {"comms.range=10"})
+                .find("vehicles.placement.connected_within: 20 m is more than comms.range = 10 m"),
+            std::string::npos);
+}
+
 TEST(Validate, RefusesRunsOfMoreTicksThanCountOrTheWorkLimit) {
   // max_seconds 1e18 "meant as no limit" ran one tick and exited 0
   std::string e = ErrorOf("rendezvous.yaml", {"stop.max_seconds=1e18"});
