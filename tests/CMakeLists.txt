@@ -87,11 +87,31 @@ add_test(NAME check_helper.installed_in_another_project
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/external_project
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/external_project.cmake)
-# every shipped scenario held to its expectations, with the JUnit report CI systems read
+# every shipped scenario held to its expectations, with the JUnit report CI systems read.
+# SWARM3D_CHECK_BUILD_DIR names an optimized build whose swarm3d does it (scripts/test passes the
+# demo's build/release): under the sanitizers the four coverage runs took 530 s of a 924 s CI
+# run, against 100 s optimized. The sanitizers still run every algorithm through the unit tests
+# and two rounds of every shipped scenario (Runner.EveryShippedScenario*). A setup test brings that
+# binary up to date first, so it never checks stale code.
+set(SWARM3D_CHECK_BUILD_DIR "" CACHE PATH
+    "an optimized swarm3d build folder whose binary checks scenarios/ (empty: this build's)")
+if(SWARM3D_CHECK_BUILD_DIR)
+  add_test(NAME swarm3d_check_binary
+    COMMAND ${CMAKE_COMMAND} --build ${SWARM3D_CHECK_BUILD_DIR} --target swarm3d)
+  set_tests_properties(swarm3d_check_binary PROPERTIES FIXTURES_SETUP check_binary
+    PROCESSORS 2 TIMEOUT 1500)
+  set(check_binary ${SWARM3D_CHECK_BUILD_DIR}/scenarios/swarm3d)
+else()
+  set(check_binary $<TARGET_FILE:swarm3d>)
+endif()
 add_test(NAME swarm3d_check_scenarios
-  COMMAND swarm3d check ${PROJECT_SOURCE_DIR}/scenarios --quiet --jobs 2
+  COMMAND ${check_binary} check ${PROJECT_SOURCE_DIR}/scenarios --quiet --jobs 2
           --junit ${CMAKE_CURRENT_BINARY_DIR}/junit/scenarios.xml)
-set_tests_properties(swarm3d_check_scenarios PROPERTIES PROCESSORS 2 TIMEOUT 1500 LABELS scenario)
+set_tests_properties(swarm3d_check_scenarios PROPERTIES PROCESSORS 2 TIMEOUT 1500 LABELS scenario
+  COST 1000)
+if(SWARM3D_CHECK_BUILD_DIR)
+  set_tests_properties(swarm3d_check_scenarios PROPERTIES FIXTURES_REQUIRED check_binary)
+endif()
 
 # render/: the OSMesa renderer (headless; llvmpipe)
 if(SWARM3D_BUILD_RENDER)
