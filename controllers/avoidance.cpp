@@ -34,6 +34,12 @@ constexpr double kOncomingFloor = 0.1;
 constexpr double kSameWayCos = 0.5;
 // walls are avoided over this many avoidance horizons (nothing reciprocates)
 constexpr double kWallHorizons = 2.0;
+// a vehicle that can stop may close on a wall at the speed it can still brake from within the
+// room left (the stopping-distance barrier of braking-based collision avoidance; cf. Ames et
+// al., "Control barrier function based quadratic programs", IEEE TAC 2017), with this share of
+// its acceleration kept for the braking: the horizon law alone (v_n ≤ room/2τ) makes the last
+// metres to a goal by a wall an exponential crawl
+constexpr double kWallBrakeShare = 0.5;
 // speed along the heading judges a plane kept when it is broken by less than this, m/s: a
 // vehicle held exactly at a wall's clearance (where guidance puts goals near walls) has a plane
 // asking it to part at 1e-13 m/s, which a heading a hair toward the wall cannot give at any speed
@@ -100,16 +106,22 @@ Vec3 Avoidance::RightOfWay(const Observation& o, const Vec3& preferred, const Ve
       continue;
     }
     if (Norm(p - along * ahead_m) >= combined_m) continue;
-    bias += SideStep(o, along, p, combined_m, standing) * (kRightOfWay * speed);
+    bias += SideStep(o, along, p, velocity_m_s - other_velocity, combined_m, standing) *
+            (kRightOfWay * speed);
   }
   return preferred + bias;
 }
 
 Vec3 Avoidance::SideStep(const Observation& o, const Vec3& along, const Vec3& other_m,
-                         double combined_m, bool standing) const {
-  // to the right with z up; climbing or diving straight, to the right of +x
-  Vec3 right = Cross(along, Vec3{0, 0, 1});
-  if (SquaredNorm(right) < 1e-6) right = Cross(along, Vec3{1, 0, 0});
+                         const Vec3& closing_m_s, double combined_m, bool standing) const {
+  // to the right with z up; climbing or diving straight, to the right of +x. Past a moving
+  // vehicle, the right of the closing velocity (own minus the other's), not of the own path:
+  // the other's closing velocity is its negative, so the two steps are opposite and the pair
+  // parts whatever their paths (each taking the right of its own path, two vehicles passing
+  // vertically, one climbing, one diving slightly off the vertical, stepped the same way and met)
+  const Vec3 basis = standing || SquaredNorm(closing_m_s) < 1e-12 ? along : closing_m_s;
+  Vec3 right = Cross(basis, Vec3{0, 0, 1});
+  if (SquaredNorm(right) < 1e-6 * SquaredNorm(basis)) right = Cross(basis, Vec3{1, 0, 0});
   right = engine::Normalized(right);
   // how far the walls let the vehicle move along unit direction d, m
   const auto room_along = [&](const Vec3& d) {
@@ -183,10 +195,23 @@ size_t Avoidance::BuildPlanes(const Observation& o, const Vec3& velocity_m_s) co
   for (const engine::WallSighting& w : o.walls) {
     const double clearance_m = profile_.radius_m + WallClearance();
     const double room_m = w.distance_m - clearance_m;
-    // ⟨n, v⟩ ≥ −room/τ: approach the wall no faster than it can be reached within the horizon
+    // ⟨n, v⟩ ≥ −room/τ: approach the wall no faster than it can be reached within the horizon;
     // inside the clearance already: back off within the parting time
-    const double limit_m_s = room_m >= 0.0 ? -room_m / (kWallHorizons * horizon_s_)
-                                           : -room_m / std::max(dt_s_, kPartingHorizons * horizon_s_);
+    double limit_m_s = room_m >= 0.0 ? -room_m / (kWallHorizons * horizon_s_)
+                                     : -room_m / std::max(dt_s_, kPartingHorizons * horizon_s_);
+    if (room_m >= 0.0 && profile_.v_min_m_s <= 0.0) {
+      // or, a vehicle that can stop, no faster than it can still brake from along its heading:
+      // braking at a_b from speed s along a heading h closes s²·⟨h, −n⟩/2a_b = s·v_n/2a_b, so
+      // v_n ≤ 2·a_b·room/s, with s the fastest speed this tick reaches (head on, s = v_n, it is
+      // v_n ≤ √(2·a_b·room); a vehicle grazing the wall at speed must come slower across it, as
+      // braking takes it along the wall as much as toward it)
+      const double brake_m_s2 = kWallBrakeShare * profile_.a_max_m_s2;
+      const double fastest_m_s =
+          std::min(profile_.v_max_m_s, Norm(velocity_m_s) + profile_.a_max_m_s2 * dt_s_);
+      const double braking_m_s = std::min(std::sqrt(2.0 * brake_m_s2 * room_m),
+                                          2.0 * brake_m_s2 * room_m / fastest_m_s);
+      limit_m_s = std::min(limit_m_s, -braking_m_s);
+    }
     planes_.push_back({w.inward_normal * limit_m_s, w.inward_normal});
   }
   // other vehicles: reciprocal, each takes half of the avoidance (ORCA); those within the keep-out
@@ -392,6 +417,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
     Command command = desired;
     command.speed_m_s = SpeedAlong(engine::Centreline(next), o.self.speed_m_s, desired.speed_m_s,
                                    hard);
+    HoldHeadingIfTurnBreaksHard(o, hard, command);
     return command;
   }
   // a vehicle that cannot stop, wanting to turn back through another's side, would fly on beside
@@ -419,7 +445,44 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
   const Vec3 turned_heading = engine::Centreline(turned);
   command.speed_m_s =
       SpeedAlong(turned_heading, o.self.speed_m_s, Dot(safe, turned_heading), hard);
+  HoldHeadingIfTurnBreaksHard(o, hard, command);
   return command;
+}
+
+double Avoidance::HardViolation(const Vec3& heading, double speed_now_m_s, size_t hard) const {
+  const double dv = profile_.a_max_m_s2 * dt_s_;
+  const double lo = Clamp(speed_now_m_s - dv, profile_.v_min_m_s, profile_.v_max_m_s);
+  const double hi = Clamp(speed_now_m_s + dv, profile_.v_min_m_s, profile_.v_max_m_s);
+  const double s = LeastViolation(heading, 0, hard, lo, hi, lo);
+  double worst = 0.0;
+  for (size_t k = 0; k < hard; ++k) {
+    worst = std::max(worst, Dot(planes_[k].normal, planes_[k].point) - kPlaneTolerance_m_s -
+                                s * Dot(planes_[k].normal, heading));
+  }
+  return worst;
+}
+
+void Avoidance::HoldHeadingIfTurnBreaksHard(const Observation& o, size_t hard,
+                                            Command& command) const {
+  // a turn the speed cannot follow is not taken: a turn toward a wall (or a vehicle within the
+  // keep-out distance) sweeps the heading's part toward it up faster than braking takes the
+  // speed off, so the turned heading can break a hard plane at every speed the tick reaches
+  // (a safe aim along a wall reached by turning through it). Then, if the present heading
+  // breaks them less, the heading is held and the vehicle brakes along it, until it is slow
+  // enough to turn
+  if (profile_.v_min_m_s > 0.0 || hard == 0) return;
+  const engine::Pose& pose = o.self.pose;
+  if (command.pitch_rate_rad_s == 0.0 && command.yaw_rate_rad_s == 0.0) return;
+  engine::Pose turned = pose;
+  turned.yaw_rad += command.yaw_rate_rad_s * dt_s_;
+  turned.pitch_rad += command.pitch_rate_rad_s * dt_s_;
+  const double broken = HardViolation(engine::Centreline(turned), o.self.speed_m_s, hard);
+  if (broken <= 0.0) return;
+  const Vec3 heading = engine::Centreline(pose);
+  if (HardViolation(heading, o.self.speed_m_s, hard) >= broken) return;
+  command.pitch_rate_rad_s = 0.0;
+  command.yaw_rate_rad_s = 0.0;
+  command.speed_m_s = SpeedAlong(heading, o.self.speed_m_s, 0.0, hard);
 }
 
 }  // namespace swarm3d::controllers

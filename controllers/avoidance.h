@@ -58,11 +58,13 @@ class Avoidance {
   engine::Vec3 RightOfWay(const Observation& observation, const engine::Vec3& preferred,
                           const engine::Vec3& velocity_m_s, double goal_distance_m) const;
   /// The unit direction of the step past a vehicle at other_m (relative) on the path `along`
-  /// (combined_m: the centre distance kept from it). Past a moving one, to the right, along the
-  /// walls too near to step into; past a standing one, the sideways direction that clears it in
-  /// the shortest step the walls leave room for. Zero when there is none.
+  /// (combined_m: the centre distance kept from it; closing_m_s: own velocity minus its). Past a
+  /// moving one, to the right of the closing velocity, along the walls too near to step into;
+  /// past a standing one, the sideways direction that clears it in the shortest step the walls
+  /// leave room for. Zero when there is none.
   engine::Vec3 SideStep(const Observation& observation, const engine::Vec3& along,
-                        const engine::Vec3& other_m, double combined_m, bool standing) const;
+                        const engine::Vec3& other_m, const engine::Vec3& closing_m_s,
+                        double combined_m, bool standing) const;
   /// The ORCA half-spaces of every wall and vehicle sighted: first the hard ones (walls, and
   /// vehicles already within the keep-out distance), whose count it returns.
   size_t BuildPlanes(const Observation& observation, const engine::Vec3& velocity_m_s) const;
@@ -77,6 +79,13 @@ class Avoidance {
   /// does, that keeps the first `hard` planes, or else that breaks them least.
   double SpeedAlong(const engine::Vec3& heading, double speed_now_m_s, double wanted_m_s,
                     size_t hard) const;
+  /// How far the best speed this tick reaches along heading breaks the worst of the first `hard`
+  /// planes, m/s (0 when it keeps them all).
+  double HardViolation(const engine::Vec3& heading, double speed_now_m_s, size_t hard) const;
+  /// Zeroes command's turn, braking along the present heading, when the turned heading breaks
+  /// the hard planes and the present one breaks them less.
+  void HoldHeadingIfTurnBreaksHard(const Observation& observation, size_t hard,
+                                   engine::Command& command) const;
   /// The speed in [lo, hi] along heading that breaks the worst of planes [first, last) least
   /// (of equal ones, the nearest wanted_m_s).
   double LeastViolation(const engine::Vec3& heading, size_t first, size_t last, double lo,

@@ -62,6 +62,7 @@ struct Outcome {
   double min_separation_m = 0.0;
   std::vector<double> max_deviation_m;   // largest distance from the straight start→goal line
   std::vector<double> final_distance_m;  // from the goal at the end
+  std::vector<double> arrival_s;         // first time within 1 m of the goal (−1: never)
   double max_speed_m_s = 0.0;
   uint64_t hash = 0;
 };
@@ -110,6 +111,7 @@ Outcome Fly(const std::string& profile_name, const std::vector<Leg>& legs, doubl
   }
   Outcome out;
   out.max_deviation_m.assign(legs.size(), 0.0);
+  out.arrival_s.assign(legs.size(), -1.0);
   const auto ticks = static_cast<int>(std::lround(seconds / kDt));
   for (int t = 0; t < ticks; ++t) {
     world.Tick(agents);
@@ -120,6 +122,9 @@ Outcome Fly(const std::string& profile_name, const std::vector<Leg>& legs, doubl
       const Vec3 off = (p - legs[i].start_m) - axis * Dot(p - legs[i].start_m, axis);
       out.max_deviation_m[i] = std::max(out.max_deviation_m[i], Norm(off));
       out.max_speed_m_s = std::max(out.max_speed_m_s, s.vehicles[i].speed_m_s);
+      if (out.arrival_s[i] < 0.0 && Distance(p, legs[i].goal_m) <= 1.0) {
+        out.arrival_s[i] = (t + 1) * kDt;
+      }
     }
   }
   const engine::Snapshot& s = world.snapshot();
@@ -206,6 +211,24 @@ TEST_P(EncounterTest, WallAheadIsNotTouched) {
   const Box region{{-60, -60, -60}, {60, 60, 60}};
   const Outcome o = Fly(GetParam(), {{{-40, 0, 0}, {100, 0, 0}}}, 60.0, region);
   EXPECT_EQ(o.wall_contacts, 0u) << GetParam();
+}
+
+TEST_P(EncounterTest, AGoalBesideAWallIsReachedAtBrakingSpeed) {
+  // a hovering vehicle sent to a point 1 m inside the +x wall (where guidance puts the goals of
+  // vertices beyond the walls) closes on the wall as fast as it can still brake: it arrives
+  // within 1.3× the time it takes with avoidance off, and touches nothing. Under the horizon law
+  // alone the last metres were an exponential crawl (quadrotor 11.7 s, hovering AUV 16.2 s,
+  // against 8.5 s and 9.0 s with avoidance off; now 8.8 s and 9.6 s)
+  if (profile().v_min_m_s > 0.0) GTEST_SKIP() << "cannot stop: it turns away from walls";
+  const Box region{{-60, -60, -60}, {60, 60, 60}};
+  const Leg leg{{60 - 1.0 - 8.0 * profile().v_max_m_s, 0, 0}, {59, 0, 0}};
+  const double seconds = 20.0 * profile().v_max_m_s / profile().a_max_m_s2 + 20.0;
+  const Outcome with = Fly(GetParam(), {leg}, seconds, region);
+  const Outcome without = Fly(GetParam(), {leg}, seconds, region, false);
+  ASSERT_GT(without.arrival_s[0], 0.0);
+  ASSERT_GT(with.arrival_s[0], 0.0) << GetParam();
+  EXPECT_LE(with.arrival_s[0], 1.3 * without.arrival_s[0]) << GetParam();
+  EXPECT_EQ(with.wall_contacts, 0u) << GetParam();
 }
 
 TEST_P(EncounterTest, BoxedInACorner) {
@@ -309,6 +332,26 @@ TEST_P(EncounterTest, SideBySideEachHeadingALittleTowardTheOther) {
   EXPECT_LT(o.final_distance_m[1], reach_m()) << GetParam();
 }
 
+TEST_P(EncounterTest, PassingVerticallyBesideTwoWalls) {
+  // one climbs, the other dives, both drifting the same way off the vertical, 0.7 safety
+  // distances apart across, with two walls a few metres off (the geometry of search_failure.yaml
+  // trial 44, where two such vehicles met under an earlier wall law). The rights of their own
+  // paths are the same way here; the rights of their closing velocities, which the right-of-way
+  // rule now takes, are opposite. (ORCA alone parts them in this isolated case too: the contact
+  // of trial 44 has not been reproduced outside its run)
+  if (profile().v_min_m_s > 0.0) GTEST_SKIP() << "a vehicle that cannot stop cannot fly vertically";
+  const double safety_m = 2.0 * profile().radius_m + engine::AvoidanceConfig{}.separation_margin_m;
+  const double across = 0.7 * safety_m / 0.9;
+  const Box region{{-40, -2.6, -40}, {3.5, 40, 40}};
+  const Outcome o = Fly(GetParam(),
+                        {{{0, 0, -15}, {1.0, 0, 15}}, {{across, 0, 15}, {across + 1.0, 0, -15}}},
+                        40.0, region);
+  ExpectSafe(o);
+  EXPECT_EQ(o.wall_contacts, 0u) << GetParam();
+  EXPECT_LT(o.final_distance_m[0], reach_m()) << GetParam();
+  EXPECT_LT(o.final_distance_m[1], reach_m()) << GetParam();
+}
+
 INSTANTIATE_TEST_SUITE_P(Profiles, EncounterTest,
                          ::testing::Values("quadrotor", "fixed_wing", "hovering_auv",
                                            "torpedo_auv"),
@@ -335,7 +378,7 @@ TEST(AvoidanceDeterminismTest, ConvergingRunHashesAreEqualAndGolden) {
   EXPECT_EQ(a.hash, b.hash);
   EXPECT_EQ(a.collisions, 0u);
   // golden: change only on purpose, and say why in the commit
-  EXPECT_EQ(a.hash, 0x53169fca25b3afe4ull) << std::hex << a.hash;
+  EXPECT_EQ(a.hash, 0x4f978462f16f081bull) << std::hex << a.hash;
 }
 
 }  // namespace

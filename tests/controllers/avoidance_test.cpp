@@ -86,6 +86,30 @@ TEST(AvoidanceTest, BacksOffAWallAheadAndNotAWallBehind) {
   EXPECT_EQ(behind.speed_m_s, 5.0);
 }
 
+// A vehicle flying fast along a wall, 2 cm outside its clearance, wants to go back the way it
+// came (a safe velocity, along the wall) and turns toward the wall to get there: after one tick
+// of that turn it would close on the wall faster than it can still brake from
+// (v_n ≤ 2·a_b·room/s), and no speed this tick reaches is slow enough. The turn is not taken:
+// it holds its heading along the wall and brakes. The same turn with the wall on the other side
+// is flown.
+TEST(AvoidanceTest, ATurnTowardAWallTheSpeedCannotFollowIsNotTaken) {
+  const VehicleProfile& pf = Profile("quadrotor");
+  const Avoidance a = Filter("quadrotor");
+  const double clearance_m = pf.radius_m + a.WallClearance();
+  const double room_m = 0.02;
+  const double speed = 4.0;
+  const Vec3 back{-speed, 0, 0};
+  const Command wanted{speed, 0.0, -1.5};  // yawing right, toward −y
+  const std::vector<WallSighting> on_right = {{{0, 1, 0}, clearance_m + room_m}};
+  const Command c = a.Filter(Flying(speed, {}, on_right), wanted, &back);
+  EXPECT_EQ(c.yaw_rate_rad_s, 0.0);
+  EXPECT_EQ(c.pitch_rate_rad_s, 0.0);
+  EXPECT_LT(c.speed_m_s, speed);
+  const std::vector<WallSighting> on_left = {{{0, -1, 0}, clearance_m + room_m}};
+  const Command d = a.Filter(Flying(speed, {}, on_left), wanted, &back);
+  EXPECT_EQ(d.yaw_rate_rad_s, wanted.yaw_rate_rad_s);
+}
+
 // A quadrotor climbing straight up beside a wall, held exactly at the wall's clearance (where
 // guidance keeps goals near walls), flies at its pitch limit, so its heading keeps a horizontal
 // part. With that part a hair toward the wall, the wall's plane asked it to part at 1e-13 m/s,

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenarios/loader.h"
@@ -68,6 +69,20 @@ TEST(SearchScenarios, TruncatedOctahedronFindsAll) {
 }
 TEST(SearchScenarios, CubeFindsAll) {
   for (uint64_t trial : {0, 1}) ExpectFindsAll("search_cube", trial);
+}
+// trials where vehicles once touched under earlier avoidance laws: search_cube trial 36 (a
+// vehicle diving to a goal at a wall's clearance reached the wall, when the wall law let it close
+// at √(2·½a_max·room) whatever its heading) and search_failure trial 44 (two vehicles passing
+// vertically beside two walls met, each taking the right of its own path)
+TEST(SearchScenarios, TrialsThatOnceTouchedTouchNothing) {
+  for (const auto& [name, trial] :
+       std::vector<std::pair<std::string, uint64_t>>{{"search_cube", 36}, {"search_failure", 44}}) {
+    SCOPED_TRACE(name + " trial " + std::to_string(trial));
+    const Trial t = RunTrial(name, trial);
+    EXPECT_TRUE(t.result.success);
+    EXPECT_EQ(std::get<int64_t>(Get(t.result.summary, "collisions")), 0);
+    EXPECT_EQ(std::get<int64_t>(Get(t.result.summary, "wall_contacts")), 0);
+  }
 }
 TEST(SearchScenarios, CommRangeVariantsFindAll) {
   for (const char* range : {"comms.range=20", "comms.range=60", "comms.range=180"}) {
