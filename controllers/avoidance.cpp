@@ -469,8 +469,11 @@ void Avoidance::HoldHeadingIfTurnBreaksHard(const Observation& o, size_t hard,
   // speed off, so the turned heading can break a hard plane at every speed the tick reaches
   // (a safe aim along a wall reached by turning through it). Then, if the present heading
   // breaks them less, the heading is held and the vehicle brakes along it, until it is slow
-  // enough to turn
+  // enough to turn. Only while it moves: at a standstill a turn adds no speed toward anything,
+  // and a vehicle at rest a safety distance from another, whose every turn toward its goal
+  // broke the parting plane a little more, stood there for a round's timeout
   if (profile_.v_min_m_s > 0.0 || hard == 0) return;
+  if (o.self.speed_m_s < kOncomingFloor * profile_.v_max_m_s) return;
   const engine::Pose& pose = o.self.pose;
   if (command.pitch_rate_rad_s == 0.0 && command.yaw_rate_rad_s == 0.0) return;
   engine::Pose turned = pose;
