@@ -49,7 +49,7 @@ stop:
   max_seconds: 200000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
-# all 3 targets found, seconds_to_find_all 248-12500.
+# all 3 targets found, seconds_to_find_all 341-2886.
 expect:
   success: true
   targets_found: 3

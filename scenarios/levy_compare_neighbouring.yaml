@@ -49,7 +49,7 @@ stop:
   max_seconds: 200000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
-# all 3 targets found, seconds_to_find_all 53-2550.
+# all 3 targets found, seconds_to_find_all 63-2780.
 expect:
   success: true
   targets_found: 3

@@ -48,7 +48,7 @@ stop:
   max_seconds: 200000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
-# all 3 targets found, seconds_to_find_all 253-7950.
+# all 3 targets found, seconds_to_find_all 267-2858.
 expect:
   success: true
   targets_found: 3
