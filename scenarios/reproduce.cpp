@@ -141,7 +141,7 @@ std::string ScaledTrials(uint64_t trials) {
 
 // a case's folder name: its index and its label in lower case, e.g. "01-cube"
 std::string CaseFolder(size_t index, const std::string& label) {
-  char prefix[16];
+  char prefix[24];  // room for any size_t, so the name is never cut
   std::snprintf(prefix, sizeof prefix, "%02zu-", index);
   std::string name = prefix;
   for (const char c : label) {
