@@ -254,8 +254,9 @@ Overlay CoverageAlgorithm::Draw(const engine::Snapshot&) const {
 }
 
 Headline CoverageAlgorithm::HeadlineMetric() const {
-  Headline headline{"occupancy_pct", "occupied vertices of the target set (%)", false, false,
-                    "rounds_to_full"};
+  Headline headline{.column = "occupancy_pct",
+                    .label = "occupied vertices of the target set (%)",
+                    .summary_key = "rounds_to_full"};
   if (consensus_rounds_ >= 0) {
     const int steps = ThesisCoverageSteps(params_.grid);
     headline.thesis_x = static_cast<double>(consensus_rounds_ + steps);

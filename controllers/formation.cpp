@@ -219,8 +219,11 @@ class FormationAlgorithm : public Algorithm {
   double Progress() const override { return -max_error_m_; }
 
   Headline HeadlineMetric() const override {
-    return {"max_error_m", "largest formation error max |e_ij| (m)", true, true,
-            "time_to_converge_s"};
+    return {.column = "max_error_m",
+            .label = "largest formation error max |e_ij| (m)",
+            .over_time = true,
+            .log_scale = true,
+            .summary_key = "time_to_converge_s"};
   }
 
   Summary Summarize() const override {

@@ -199,7 +199,10 @@ class SearchAlgorithm : public Algorithm {
     return 1e9 * targets_found_ + static_cast<double>(visits_.size());
   }
   Headline HeadlineMetric() const override {
-    return {"targets_found", "targets found", true, false, "seconds_to_find_all"};
+    return {.column = "targets_found",
+            .label = "targets found",
+            .over_time = true,
+            .summary_key = "seconds_to_find_all"};
   }
   Overlay Draw(const engine::Snapshot& snapshot) const override;
   void EndTick(const engine::Snapshot& snapshot, std::span<Agent* const> agents) override;

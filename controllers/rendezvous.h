@@ -80,8 +80,10 @@ class RendezvousAlgorithm : public Algorithm {
   /// A meeting needs two: with fewer live vehicles nothing can meet.
   uint32_t MinLiveVehicles() const override { return 2; }
   Headline HeadlineMetric() const override {
-    return {"max_to_centroid_m", "largest distance to the centroid (m)", true, false,
-            "time_to_meet_s"};
+    return {.column = "max_to_centroid_m",
+            .label = "largest distance to the centroid (m)",
+            .over_time = true,
+            .summary_key = "time_to_meet_s"};
   }
   Overlay Draw(const engine::Snapshot& snapshot) const override;
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenarios/reproduce_text.h"
@@ -86,17 +87,28 @@ Experiment LevyReadingsExperiment() {
   const std::string levy = "levy_compare_levy.yaml";
   const std::string along = "sensing.detect=along_path";
   const std::string any_vertex = "algorithm.prefer_unvisited=false";
-  x.rows = {{"grid Lévy: at vertices, prefers unvisited, α 2 (the scenarios')", grid_levy, {}, 87},
-            {"grid Lévy: at vertices, any vertex", grid_levy, {any_vertex}, 87},
-            {"grid Lévy: along path, prefers unvisited", grid_levy, {along}, 87},
-            {"grid Lévy: along path, any vertex", grid_levy, {along, any_vertex}, 87},
-            {"grid Lévy: α 1.2", grid_levy, {"algorithm.alpha=1.2"}, 87},
-            {"grid Lévy: α 1.5", grid_levy, {"algorithm.alpha=1.5"}, 87},
-            {"grid normal: prefers unvisited (the scenarios')", grid_normal, {}, 125},
-            {"grid normal: any vertex", grid_normal, {any_vertex}, 125},
-            {"Lévy: l_min 5 m (the scenarios')", levy, {}, 1300},
-            {"Lévy: l_min 1 m", levy, {"algorithm.l_min_m=1"}, 1300},
-            {"Lévy: l_min 10 m", levy, {"algorithm.l_min_m=10"}, 1300}};
+  // a row with the thesis's step count and no text, abscissa or series
+  const auto row = [](std::string label, std::string file, std::vector<std::string> sets,
+                      double thesis) {
+    Row r;
+    r.label = std::move(label);
+    r.file = std::move(file);
+    r.sets = std::move(sets);
+    r.thesis = thesis;
+    return r;
+  };
+  x.rows = {row("grid Lévy: at vertices, prefers unvisited, α 2 (the scenarios')", grid_levy, {},
+                87),
+            row("grid Lévy: at vertices, any vertex", grid_levy, {any_vertex}, 87),
+            row("grid Lévy: along path, prefers unvisited", grid_levy, {along}, 87),
+            row("grid Lévy: along path, any vertex", grid_levy, {along, any_vertex}, 87),
+            row("grid Lévy: α 1.2", grid_levy, {"algorithm.alpha=1.2"}, 87),
+            row("grid Lévy: α 1.5", grid_levy, {"algorithm.alpha=1.5"}, 87),
+            row("grid normal: prefers unvisited (the scenarios')", grid_normal, {}, 125),
+            row("grid normal: any vertex", grid_normal, {any_vertex}, 125),
+            row("Lévy: l_min 5 m (the scenarios')", levy, {}, 1300),
+            row("Lévy: l_min 1 m", levy, {"algorithm.l_min_m=1"}, 1300),
+            row("Lévy: l_min 10 m", levy, {"algorithm.l_min_m=10"}, 1300)};
   x.remark = [](const std::vector<RowResult>& rows) {
     std::string text =
         "The scenarios take the reading closest to the text: detection at the positions where "
