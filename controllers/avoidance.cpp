@@ -49,6 +49,25 @@ constexpr double kPlaneTolerance_m_s = 1e-3;
 // no vehicle has, and a crowd would freeze in the least-violation fallback)
 constexpr double kPartingHorizons = 0.2;
 
+// the speeds one tick can reach from speed_now_m_s: |Δv| ≤ a_max·dt inside [v_min, v_max]
+struct SpeedRange {
+  double lo_m_s, hi_m_s;
+};
+SpeedRange ReachableSpeeds(const engine::VehicleProfile& profile, double dt_s,
+                           double speed_now_m_s) {
+  const double dv = profile.a_max_m_s2 * dt_s;
+  return {Clamp(speed_now_m_s - dv, profile.v_min_m_s, profile.v_max_m_s),
+          Clamp(speed_now_m_s + dv, profile.v_min_m_s, profile.v_max_m_s)};
+}
+
+// the heading after one tick of command's pitch and yaw rates
+Vec3 TurnedHeading(const engine::Pose& pose, const Command& command, double dt_s) {
+  engine::Pose turned = pose;
+  turned.yaw_rad += command.yaw_rate_rad_s * dt_s;
+  turned.pitch_rad += command.pitch_rate_rad_s * dt_s;
+  return engine::Centreline(turned);
+}
+
 }  // namespace
 
 void RequireSafeSpacing(const std::string& key, const std::string& what, double spacing_m,
@@ -303,10 +322,7 @@ Vec3 Avoidance::FlyableDirection(const engine::Pose& pose, const Vec3& safe, dou
 
 double Avoidance::SpeedAlong(const Vec3& heading, double speed_now_m_s, double wanted_m_s,
                              size_t hard) const {
-  // the speeds this tick can reach: |Δv| ≤ a_max·dt inside [v_min, v_max]
-  const double dv = profile_.a_max_m_s2 * dt_s_;
-  const double lo = Clamp(speed_now_m_s - dv, profile_.v_min_m_s, profile_.v_max_m_s);
-  const double hi = Clamp(speed_now_m_s + dv, profile_.v_min_m_s, profile_.v_max_m_s);
+  const auto [lo, hi] = ReachableSpeeds(profile_, dt_s_, speed_now_m_s);
   // each plane bounds s·⟨n, c⟩ ≥ ⟨n, point⟩: an interval of permitted speeds along c, first of
   // the hard planes (walls), then of all
   auto permitted = [&](size_t count, double& low, double& high) {
@@ -393,10 +409,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
   if (intended_m_s != nullptr) {
     aim = *intended_m_s;
   } else {
-    engine::Pose next = pose;
-    next.yaw_rad += desired.yaw_rate_rad_s * dt_s_;
-    next.pitch_rad += desired.pitch_rate_rad_s * dt_s_;
-    aim = engine::Centreline(next) *
+    aim = TurnedHeading(pose, desired, dt_s_) *
           Clamp(desired.speed_m_s, profile_.v_min_m_s, profile_.v_max_m_s);
   }
   const Vec3 preferred = RightOfWay(o, aim, velocity, goal_distance_m);
@@ -411,12 +424,9 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
     // is kept within what the planes permit. (A right-of-way step the planes permit is flown
     // below: the wanted command ignores it, and two vehicles side by side, each heading a
     // little toward the other, stood still for the round's timeout.)
-    engine::Pose next = pose;
-    next.yaw_rad += desired.yaw_rate_rad_s * dt_s_;
-    next.pitch_rad += desired.pitch_rate_rad_s * dt_s_;
     Command command = desired;
-    command.speed_m_s = SpeedAlong(engine::Centreline(next), o.self.speed_m_s, desired.speed_m_s,
-                                   hard);
+    command.speed_m_s = SpeedAlong(TurnedHeading(pose, desired, dt_s_), o.self.speed_m_s,
+                                   desired.speed_m_s, hard);
     HoldHeadingIfTurnBreaksHard(o, hard, command);
     return command;
   }
@@ -439,10 +449,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
   if (safe_speed > kDirectionFloor * profile_.v_max_m_s) {
     TurnToward(pose, FlyableDirection(pose, safe, o.self.speed_m_s, hard), command);
   }
-  engine::Pose turned = pose;
-  turned.yaw_rad += command.yaw_rate_rad_s * dt_s_;
-  turned.pitch_rad += command.pitch_rate_rad_s * dt_s_;
-  const Vec3 turned_heading = engine::Centreline(turned);
+  const Vec3 turned_heading = TurnedHeading(pose, command, dt_s_);
   command.speed_m_s =
       SpeedAlong(turned_heading, o.self.speed_m_s, Dot(safe, turned_heading), hard);
   HoldHeadingIfTurnBreaksHard(o, hard, command);
@@ -450,9 +457,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
 }
 
 double Avoidance::HardViolation(const Vec3& heading, double speed_now_m_s, size_t hard) const {
-  const double dv = profile_.a_max_m_s2 * dt_s_;
-  const double lo = Clamp(speed_now_m_s - dv, profile_.v_min_m_s, profile_.v_max_m_s);
-  const double hi = Clamp(speed_now_m_s + dv, profile_.v_min_m_s, profile_.v_max_m_s);
+  const auto [lo, hi] = ReachableSpeeds(profile_, dt_s_, speed_now_m_s);
   const double s = LeastViolation(heading, 0, hard, lo, hi, lo);
   double worst = 0.0;
   for (size_t k = 0; k < hard; ++k) {
@@ -476,10 +481,7 @@ void Avoidance::HoldHeadingIfTurnBreaksHard(const Observation& o, size_t hard,
   if (o.self.speed_m_s < kOncomingFloor * profile_.v_max_m_s) return;
   const engine::Pose& pose = o.self.pose;
   if (command.pitch_rate_rad_s == 0.0 && command.yaw_rate_rad_s == 0.0) return;
-  engine::Pose turned = pose;
-  turned.yaw_rad += command.yaw_rate_rad_s * dt_s_;
-  turned.pitch_rad += command.pitch_rate_rad_s * dt_s_;
-  const double broken = HardViolation(engine::Centreline(turned), o.self.speed_m_s, hard);
+  const double broken = HardViolation(TurnedHeading(pose, command, dt_s_), o.self.speed_m_s, hard);
   if (broken <= 0.0) return;
   const Vec3 heading = engine::Centreline(pose);
   if (HardViolation(heading, o.self.speed_m_s, hard) >= broken) return;
