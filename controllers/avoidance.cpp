@@ -48,6 +48,10 @@ constexpr double kPlaneTolerance_m_s = 1e-3;
 // horizon (RVO2 parts them within one of its 0.25 s steps; one 0.01 s tick would ask for speeds
 // no vehicle has, and a crowd would freeze in the least-violation fallback)
 constexpr double kPartingHorizons = 0.2;
+// a safe velocity on the boundary of a hard plane (a wall, a vehicle within the keep-out
+// distance) is turned toward this far off the boundary, a unit direction plus this times the
+// plane's normal (about 3°)
+constexpr double kBoundaryTilt = 0.05;
 
 // the speeds one tick can reach from speed_now_m_s: |Δv| ≤ a_max·dt inside [v_min, v_max]
 struct SpeedRange {
@@ -58,6 +62,25 @@ SpeedRange ReachableSpeeds(const engine::VehicleProfile& profile, double dt_s,
   const double dv = profile.a_max_m_s2 * dt_s;
   return {Clamp(speed_now_m_s - dv, profile.v_min_m_s, profile.v_max_m_s),
           Clamp(speed_now_m_s + dv, profile.v_min_m_s, profile.v_max_m_s)};
+}
+
+// direction, tilted off the boundaries of the first `hard` planes that safe lies on. The turn
+// toward a direction is proportional, so a heading turning onto a boundary direction approaches
+// it for ever from the side it starts on: a vehicle at a wall's clearance (room 0) with its nose
+// a little into the wall crawled at the ~1 mm/s the plane's tolerance permits for seconds while
+// its pitch decayed toward level. Aimed a little off the boundary, the heading crosses onto the
+// permitted side in finite time
+Vec3 TiltOffBounds(const Vec3& direction, const Vec3& safe, const std::vector<OrcaPlane>& planes,
+                   size_t hard) {
+  Vec3 tilted = direction;
+  bool on_bound = false;
+  for (size_t k = 0; k < hard; ++k) {
+    const OrcaPlane& plane = planes[k];
+    if (Dot(plane.normal, safe) - Dot(plane.normal, plane.point) > kPlaneTolerance_m_s) continue;
+    tilted += plane.normal * kBoundaryTilt;
+    on_bound = true;
+  }
+  return on_bound ? engine::Normalized(tilted) : direction;
 }
 
 // the heading after one tick of command's pitch and yaw rates
@@ -447,7 +470,8 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
   Command command = desired;
   const double safe_speed = Norm(safe);
   if (safe_speed > kDirectionFloor * profile_.v_max_m_s) {
-    TurnToward(pose, FlyableDirection(pose, safe, o.self.speed_m_s, hard), command);
+    const Vec3 direction = FlyableDirection(pose, safe, o.self.speed_m_s, hard);
+    TurnToward(pose, TiltOffBounds(direction, safe, planes_, hard), command);
   }
   const Vec3 turned_heading = TurnedHeading(pose, command, dt_s_);
   command.speed_m_s =

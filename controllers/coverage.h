@@ -22,8 +22,12 @@
 namespace swarm3d::controllers {
 
 /// How far from a wall a vehicle holds a vertex that lies beyond it (the agents hold, and the
-/// judge measures, the same clamped point), m.
-inline constexpr double kCoverageWallClearance_m = 0.5;
+/// judge measures, the same clamped point), m: a surface gap of 1.5 m, so a vehicle flying
+/// between two such points along a wall, or holding one, has room beyond the avoidance's own
+/// wall clearance (0.3 m by default) to turn and to pass another holder. At 0.5 m, 0.2 m
+/// beyond it, any heading error toward the wall was capped by the wall's half-space, and the
+/// vehicle that set a round's length had touched that clearance in most rounds of `intruders`.
+inline constexpr double kCoverageWallClearance_m = 1.5;
 
 /// How spreading agents enter vacant vertices.
 enum class SpreadRule {

@@ -14,6 +14,13 @@ namespace {
 
 // two vehicles whose vertex points are this close hold stations about one point, m
 constexpr double kSamePoint_m = 0.5;
+// while the grids still move, vertex points this share of the vertex spacing apart are one
+// point: two vertices of one grid are a spacing apart, and two vehicles' estimates of one vertex
+// differ by the disagreement of their grids, metres early in the consensus. With kSamePoint_m
+// there, each of a dozen vehicles sent to one vertex heard no other about it and took station
+// 0, and they pressed into one knot at the vertex (intruders, trial 2: one stood 25 s outside
+// it, blocked, for a round that took 32 s)
+constexpr double kShiftingSamePointShare = 0.25;
 // how long a sender heard is remembered where it said it was (rivals a lost message may hide)
 constexpr uint64_t kHeardRounds = 4;
 
@@ -239,10 +246,12 @@ void SpreadAgent::TakeStation(const Observation& o, SpreadMessage& out) {
   const bool shifting = stage_ == SpreadStage::kConsensus && station_ != kNoStation;
   const Vec3 shared_m = shifting ? station_base_m_ : base_m_;
   if (!shifting && Distance(base_m_, station_base_m_) > kSamePoint_m) station_ = kNoStation;
+  const double same_m =
+      shifting ? kShiftingSamePointShare * CurrentLattice().VertexSpacing() : kSamePoint_m;
   std::vector<StationClaim> others;
   for (const Message& m : o.inbox) {
     const auto* p = dynamic_cast<const SpreadMessage*>(m.payload.get());
-    if (p != nullptr && Distance(p->base_m, shared_m) <= kSamePoint_m) {
+    if (p != nullptr && Distance(p->base_m, shared_m) <= same_m) {
       others.push_back({m.from.value, p->station});
     }
   }

@@ -145,6 +145,37 @@ TEST(AvoidanceTest, ClimbsBesideAWallAtThePitchLimit) {
   EXPECT_GT(Distance(p, other), 2.0 * pf.radius_m);
 }
 
+// A quadrotor resting on the floor's clearance (room 0), its nose a little down, sent level
+// along the floor while its safe velocity lies on the floor's plane (intruders, trial 0: a
+// vehicle bound for a vertex by the floor stood 2.5 s like this). Turned proportionally onto
+// that level direction, the nose only nears level from below, and the plane permits the speed
+// it gives no speed; aimed a little off the floor, the nose crosses level within a fraction of a
+// second, and the vehicle goes, never nearer the floor than the clearance.
+TEST(AvoidanceTest, AHeadingALittleIntoTheFloorAtItsClearanceLeavesIt) {
+  const VehicleProfile& pf = Profile("quadrotor");
+  const Avoidance a = Filter("quadrotor");
+  const double clearance_m = pf.radius_m + a.WallClearance();
+  Vec3 p{20.0, 20.0, clearance_m};
+  engine::Pose pose;
+  pose.pitch_rad = 0.09;  // nose down
+  double speed = 0.0;
+  double lowest_m = p.z;
+  const Vec3 intended{5.0, 0.0, -0.5};  // toward a goal a little below, as goals by the floor are
+  for (int k = 0; k < 100; ++k) {
+    Observation o = Flying(speed, {}, {{{0, 0, 1}, p.z}});
+    o.self.pose = pose;
+    const Command c =
+        a.Filter(o, Command{std::min(speed + pf.a_max_m_s2 * kDt, 5.0), 0, 0}, &intended, 14.0);
+    pose.yaw_rad += c.yaw_rate_rad_s * kDt;
+    pose.pitch_rad += c.pitch_rate_rad_s * kDt;
+    speed = c.speed_m_s;
+    p += engine::Centreline(pose) * (speed * kDt);
+    lowest_m = std::min(lowest_m, p.z);
+  }
+  EXPECT_GT(p.x - 20.0, 1.0) << "in 1 s it went " << p.x - 20.0 << " m";
+  EXPECT_GT(lowest_m, clearance_m - 1e-3);
+}
+
 // The same climb seen in one tick: the safe velocity is steeper than the pitch limit, so the
 // heading's horizontal part decides where the vehicle can go. Pointing at the wall it may not
 // move; the filter must yaw that part away from the wall (holding the yaw left it there).

@@ -268,6 +268,54 @@ TEST(CoverageTest, TwoHoldersOfAPointKeepTheirOwnStationsWhileTheGridShifts) {
   EXPECT_GE(shared_rounds, 3);
 }
 
+TEST(CoverageTest, HoldersWhoseGridsStillDisagreeTakeTheirOwnStations) {
+  // two vehicles 1 m apart, sent to one vertex while their grids still disagree (each hears a
+  // sender the other does not, whose seeds pull theirs apart), so the points they name for it
+  // stay most of a metre apart: farther than the half metre that makes two points one, nearer
+  // than two vehicles can hold. Each heard no other holder, took station 0, and a dozen such
+  // pressed into one knot at the vertex (intruders.yaml, trial 2). While the grids move, points
+  // a quarter of the vertex spacing apart are one point, and the two take distinct stations
+  const Box region{{0, 0, 0}, {100, 100, 100}};
+  std::vector<std::unique_ptr<SpreadAgent>> agents;
+  for (uint32_t id = 0; id < 2; ++id) {
+    agents.push_back(
+        std::make_unique<SpreadAgent>(SpreadParams{}, RegionTargets(VertexSet::kInside)));
+    agents.back()->Reset(Context(id, 4, region, 10.0, 40.0, 1));
+  }
+  const Vec3 positions[2] = {{50, 50, 50}, {51, 50, 50}};
+  std::shared_ptr<SpreadMessage> pulls[2] = {std::make_shared<SpreadMessage>(),
+                                             std::make_shared<SpreadMessage>()};
+  pulls[0]->seed_m = {49.375, 50, 50};
+  pulls[0]->base_m = {80, 80, 80};
+  pulls[1]->seed_m = {51.625, 50, 50};
+  pulls[1]->base_m = {20, 20, 20};
+  std::shared_ptr<const MessagePayload> said[2];
+  int apart_rounds = 0;
+  for (uint64_t round = 0; round < 6; ++round) {
+    std::shared_ptr<const MessagePayload> next[2];
+    for (int i = 0; i < 2; ++i) {
+      std::vector<Message> inbox = {Message{VehicleId{static_cast<uint32_t>(2 + i)}, pulls[i]}};
+      if (said[1 - i] != nullptr) {
+        inbox.push_back(Message{VehicleId{static_cast<uint32_t>(1 - i)}, said[1 - i]});
+      }
+      Observation o;
+      o.round = round;
+      o.round_start = true;
+      o.self.pose.position_m = positions[i];
+      o.inbox = inbox;
+      next[i] = agents[i]->Step(o).broadcast;
+    }
+    said[0] = next[0];
+    said[1] = next[1];
+    ASSERT_EQ(agents[0]->stage(), SpreadStage::kConsensus) << "round " << round;
+    const double named_apart_m = Distance(agents[0]->base_m(), agents[1]->base_m());
+    if (round < 2 || named_apart_m <= 0.5 || named_apart_m >= 1.0) continue;
+    ++apart_rounds;
+    EXPECT_GT(Distance(agents[0]->goal_m(), agents[1]->goal_m()), 1.0) << "round " << round;
+  }
+  EXPECT_GE(apart_rounds, 3);
+}
+
 TEST(CoverageTest, EvaluatorCountsOccupancyFromTheSnapshot) {
   RunContext run;
   run.world.region = Box{{0, 0, 0}, {50, 50, 40}};

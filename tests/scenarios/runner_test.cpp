@@ -171,7 +171,7 @@ TEST(Runner, ReportsProgress) {
 // to the engine, guidance or rendezvous that is meant to change trajectories): run
 // `SWARM3D_SOURCE_DIR=$PWD build/<dir>/tests/runner_test --gtest_filter=*Golden*`, copy the
 // printed hash here, and say why in the commit.
-constexpr uint64_t kGoldenRendezvousHash = 0xa5af0ed649e3b420ull;
+constexpr uint64_t kGoldenRendezvousHash = 0x28d1283b32ce57d4ull;
 
 TEST(RunnerDeterminism, SameScenarioSameRowsAndHashAndGolden) {
   const RunResult a = RunScenario(Rendezvous());
