@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -225,28 +226,25 @@ TEST(CoverageTest, AVehicleLeftAloneAboutItsVertexMovesInToTheVertex) {
   EXPECT_EQ(agent.goal_m(), agent.base_m());
 }
 
-TEST(CoverageTest, TwoHoldersOfAPointKeepTheirOwnStationsWhileTheGridShifts) {
-  // two vehicles 0.9 m apart hold one vertex while consensus still moves the grid by more than
-  // half a metre a round (a third sender's seed 6 m off pulls theirs). Each message names the
-  // point its sender held the round before; judged against this round's point, each missed the
-  // other, both took station 0 and stood side by side short of it (intruders.yaml, trial 2)
+// Two coverage agents of `count` at fixed positions, for six consensus rounds: each hears the
+// other's last broadcast and the sender heard[i] (id heard_ids[i]); after each round,
+// after_round(round, agents) sees them.
+void RunTwoInConsensus(uint32_t count, const Vec3 (&positions)[2],
+                       const std::shared_ptr<const MessagePayload> (&heard)[2],
+                       const uint32_t (&heard_ids)[2],
+                       const std::function<void(uint64_t, const SpreadAgent&, const SpreadAgent&)>&
+                           after_round) {
   const Box region{{0, 0, 0}, {100, 100, 100}};
-  std::vector<std::unique_ptr<SpreadAgent>> agents;
+  std::unique_ptr<SpreadAgent> agents[2];
   for (uint32_t id = 0; id < 2; ++id) {
-    agents.push_back(
-        std::make_unique<SpreadAgent>(SpreadParams{}, RegionTargets(VertexSet::kInside)));
-    agents.back()->Reset(Context(id, 3, region, 10.0, 40.0, 1));
+    agents[id] = std::make_unique<SpreadAgent>(SpreadParams{}, RegionTargets(VertexSet::kInside));
+    agents[id]->Reset(Context(id, count, region, 10.0, 40.0, 1));
   }
-  const Vec3 positions[2] = {{50, 50, 50}, {50.9, 50, 50}};
-  auto far = std::make_shared<SpreadMessage>();
-  far->seed_m = {56, 50, 50};
-  far->base_m = {80, 80, 80};
   std::shared_ptr<const MessagePayload> said[2];
-  int shared_rounds = 0;
   for (uint64_t round = 0; round < 6; ++round) {
     std::shared_ptr<const MessagePayload> next[2];
     for (int i = 0; i < 2; ++i) {
-      std::vector<Message> inbox = {Message{VehicleId{2}, far}};
+      std::vector<Message> inbox = {Message{VehicleId{heard_ids[i]}, heard[i]}};
       if (said[1 - i] != nullptr) {
         inbox.push_back(Message{VehicleId{static_cast<uint32_t>(1 - i)}, said[1 - i]});
       }
@@ -259,12 +257,27 @@ TEST(CoverageTest, TwoHoldersOfAPointKeepTheirOwnStationsWhileTheGridShifts) {
     }
     said[0] = next[0];
     said[1] = next[1];
-    ASSERT_EQ(agents[0]->stage(), SpreadStage::kConsensus) << "round " << round;
-    // (rounds 0 and 1: each first hears the other, then both name the same point)
-    if (round < 2 || Distance(agents[0]->base_m(), agents[1]->base_m()) > 0.5) continue;
-    ++shared_rounds;
-    EXPECT_GT(Distance(agents[0]->goal_m(), agents[1]->goal_m()), 1.0) << "round " << round;
+    EXPECT_EQ(agents[0]->stage(), SpreadStage::kConsensus) << "round " << round;
+    after_round(round, *agents[0], *agents[1]);
   }
+}
+
+TEST(CoverageTest, TwoHoldersOfAPointKeepTheirOwnStationsWhileTheGridShifts) {
+  // two vehicles 0.9 m apart hold one vertex while consensus still moves the grid by more than
+  // half a metre a round (a third sender's seed 6 m off pulls theirs). Each message names the
+  // point its sender held the round before; judged against this round's point, each missed the
+  // other, both took station 0 and stood side by side short of it (intruders.yaml, trial 2)
+  auto far = std::make_shared<SpreadMessage>();
+  far->seed_m = {56, 50, 50};
+  far->base_m = {80, 80, 80};
+  int shared_rounds = 0;
+  RunTwoInConsensus(3, {{50, 50, 50}, {50.9, 50, 50}}, {far, far}, {2, 2},
+                    [&](uint64_t round, const SpreadAgent& a, const SpreadAgent& b) {
+                      // (rounds 0 and 1: each first hears the other, then both name one point)
+                      if (round < 2 || Distance(a.base_m(), b.base_m()) > 0.5) return;
+                      ++shared_rounds;
+                      EXPECT_GT(Distance(a.goal_m(), b.goal_m()), 1.0) << "round " << round;
+                    });
   EXPECT_GE(shared_rounds, 3);
 }
 
@@ -275,44 +288,20 @@ TEST(CoverageTest, HoldersWhoseGridsStillDisagreeTakeTheirOwnStations) {
   // than two vehicles can hold. Each heard no other holder, took station 0, and a dozen such
   // pressed into one knot at the vertex (intruders.yaml, trial 2). While the grids move, points
   // a quarter of the vertex spacing apart are one point, and the two take distinct stations
-  const Box region{{0, 0, 0}, {100, 100, 100}};
-  std::vector<std::unique_ptr<SpreadAgent>> agents;
-  for (uint32_t id = 0; id < 2; ++id) {
-    agents.push_back(
-        std::make_unique<SpreadAgent>(SpreadParams{}, RegionTargets(VertexSet::kInside)));
-    agents.back()->Reset(Context(id, 4, region, 10.0, 40.0, 1));
-  }
-  const Vec3 positions[2] = {{50, 50, 50}, {51, 50, 50}};
-  std::shared_ptr<SpreadMessage> pulls[2] = {std::make_shared<SpreadMessage>(),
-                                             std::make_shared<SpreadMessage>()};
-  pulls[0]->seed_m = {49.375, 50, 50};
-  pulls[0]->base_m = {80, 80, 80};
-  pulls[1]->seed_m = {51.625, 50, 50};
-  pulls[1]->base_m = {20, 20, 20};
-  std::shared_ptr<const MessagePayload> said[2];
+  auto left = std::make_shared<SpreadMessage>();
+  left->seed_m = {49.375, 50, 50};
+  left->base_m = {80, 80, 80};
+  auto right = std::make_shared<SpreadMessage>();
+  right->seed_m = {51.625, 50, 50};
+  right->base_m = {20, 20, 20};
   int apart_rounds = 0;
-  for (uint64_t round = 0; round < 6; ++round) {
-    std::shared_ptr<const MessagePayload> next[2];
-    for (int i = 0; i < 2; ++i) {
-      std::vector<Message> inbox = {Message{VehicleId{static_cast<uint32_t>(2 + i)}, pulls[i]}};
-      if (said[1 - i] != nullptr) {
-        inbox.push_back(Message{VehicleId{static_cast<uint32_t>(1 - i)}, said[1 - i]});
-      }
-      Observation o;
-      o.round = round;
-      o.round_start = true;
-      o.self.pose.position_m = positions[i];
-      o.inbox = inbox;
-      next[i] = agents[i]->Step(o).broadcast;
-    }
-    said[0] = next[0];
-    said[1] = next[1];
-    ASSERT_EQ(agents[0]->stage(), SpreadStage::kConsensus) << "round " << round;
-    const double named_apart_m = Distance(agents[0]->base_m(), agents[1]->base_m());
-    if (round < 2 || named_apart_m <= 0.5 || named_apart_m >= 1.0) continue;
-    ++apart_rounds;
-    EXPECT_GT(Distance(agents[0]->goal_m(), agents[1]->goal_m()), 1.0) << "round " << round;
-  }
+  RunTwoInConsensus(4, {{50, 50, 50}, {51, 50, 50}}, {left, right}, {2, 3},
+                    [&](uint64_t round, const SpreadAgent& a, const SpreadAgent& b) {
+                      const double named_apart_m = Distance(a.base_m(), b.base_m());
+                      if (round < 2 || named_apart_m <= 0.5 || named_apart_m >= 1.0) return;
+                      ++apart_rounds;
+                      EXPECT_GT(Distance(a.goal_m(), b.goal_m()), 1.0) << "round " << round;
+                    });
   EXPECT_GE(apart_rounds, 3);
 }
 
