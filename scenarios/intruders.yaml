@@ -52,7 +52,10 @@ stop:
 # four kinds of stall behind them removed (be3a310, 06eef4c, and the step aside chosen by the
 # time to turn onto it as well), and a vehicle that brakes while its heading still points into
 # another's velocity obstacle, 50 trials: all filled, none with a round timeout, no contact,
-# closest gap 0.26 m, mean simulated time 201 s (241 s before).
+# closest gap 0.26 m, mean simulated time 201 s (241 s before). With the holders of one vertex
+# parting while the grids still move, vertices beyond a wall held 1.5 m from it and turns that
+# cross a boundary (e1dcd99), 50 trials: all filled, no timeout, no contact, closest gap 0.30 m,
+# mean simulated time 141.8 s against 121.6 s with both physics and avoidance off (1.17x).
 expect:
   success: true
   occupancy: {min: 1}
