@@ -44,8 +44,9 @@ stop:
   max_seconds: 20000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials of this
-# setting (at 5e3865f, the REPORT's run): all 50 filled the grid, rounds_to_full 46-681
-# (spreading_steps 143 on average), no contact, the closest gap 0.21 m, no round timeout.
+# setting (at e1dcd99, the physics table's run): all 50 filled the grid, rounds_to_full 42-534
+# (spreading_steps 148.2 on average), no contact, the closest surface gap 0.30 m, no round
+# timeout.
 expect:
   success: true
   occupancy: {min: 1}

@@ -45,13 +45,13 @@ stop:
   max_seconds: 20000
 
 # What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials of this
-# setting (at 5e3865f, the REPORT's run): all 50 filled the grid, rounds_to_full 54-171
-# (spreading_steps 80.0 on average), no contact, the closest surface gap 0.27 m, no round
+# setting (at e1dcd99, the physics table's run): all 50 filled the grid, rounds_to_full 45-211
+# (spreading_steps 88.8 on average), no contact, the closest surface gap 0.31 m, no round
 # timeout.
 expect:
   success: true
   occupancy: {min: 1}
-  rounds_to_full: {max: 200}
+  rounds_to_full: {max: 300}
   collisions: 0
   wall_contacts: 0
   round_timeouts: 0

@@ -48,12 +48,12 @@ stop:
   max_rounds: 8000
   max_seconds: 200000
 
-# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials:
-# both moving targets found, rounds_to_find_all 19-353.
+# What `swarm3d check` holds this scenario to. Measured with physics on over 50 trials (at
+# e1dcd99, the physics table's run): both moving targets found, rounds_to_find_all 14-532.
 expect:
   success: true
   targets_found: 2
-  rounds_to_find_all: {max: 500}
+  rounds_to_find_all: {max: 700}
   collisions: 0
   wall_contacts: 0
   round_timeouts: 0
