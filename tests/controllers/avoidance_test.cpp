@@ -148,9 +148,10 @@ TEST(AvoidanceTest, ClimbsBesideAWallAtThePitchLimit) {
 // A quadrotor resting on the floor's clearance (room 0), its nose a little down, sent level
 // along the floor while its safe velocity lies on the floor's plane (intruders, trial 0: a
 // vehicle bound for a vertex by the floor stood 2.5 s like this). Turned proportionally onto
-// that level direction, the nose only nears level from below, and the plane permits the speed
-// it gives no speed; aimed a little off the floor, the nose crosses level within a fraction of a
-// second, and the vehicle goes, never nearer the floor than the clearance.
+// that level direction, the nose only nears level from below, and along a nose still a little
+// down the floor's plane permits about 1 mm/s; aimed a little off the floor, the nose crosses
+// level within a fraction of a second, and the vehicle goes, never nearer the floor than the
+// clearance.
 TEST(AvoidanceTest, AHeadingALittleIntoTheFloorAtItsClearanceLeavesIt) {
   const VehicleProfile& pf = Profile("quadrotor");
   const Avoidance a = Filter("quadrotor");
@@ -160,7 +161,7 @@ TEST(AvoidanceTest, AHeadingALittleIntoTheFloorAtItsClearanceLeavesIt) {
   pose.pitch_rad = 0.09;  // nose down
   double speed = 0.0;
   double lowest_m = p.z;
-  const Vec3 intended{5.0, 0.0, -0.5};  // toward a goal a little below, as goals by the floor are
+  const Vec3 intended{5.0, 0.0, -0.5};  // toward a goal a little below the clearance
   for (int k = 0; k < 100; ++k) {
     Observation o = Flying(speed, {}, {{{0, 0, 1}, p.z}});
     o.self.pose = pose;
