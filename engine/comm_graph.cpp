@@ -87,6 +87,21 @@ void CommGraph::Build(std::span<const Vec3> positions, std::span<const uint8_t> 
                       double range_m) {
   BuildLists(positions, include, range_m, offsets_, adjacency_);
   built_range_m_ = -1.0;  // any candidate lists of Update are stale now
+  UseCsr();
+}
+
+void CommGraph::UseCsr() {
+  const size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
+  lists_ = adjacency_.data();
+  list_begin_.resize(n);
+  list_count_.resize(n);
+  list_order_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    list_begin_[i] = offsets_[i];
+    list_count_[i] = offsets_[i + 1] - offsets_[i];
+    list_order_[i] = static_cast<uint32_t>(i);
+  }
+  edges_ = adjacency_.size() / 2;
 }
 
 void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t> include,
@@ -130,6 +145,11 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
     slot_index_.assign(order.begin(), order.end());
     point_slot_.assign(n, kExcluded);
     for (uint32_t k = 0; k < slot_index_.size(); ++k) point_slot_[slot_index_[k]] = k;
+    // the lists' order: the grid's points by cell, then those outside it (their lists empty)
+    list_order_.assign(slot_index_.begin(), slot_index_.end());
+    for (uint32_t i = 0; i < n; ++i) {
+      if (point_slot_[i] == kExcluded) list_order_.push_back(i);
+    }
     slot_offsets_.resize(slot_index_.size() + 1);
     slot_candidates_.resize(candidates_.size());
     uint32_t c = 0;
@@ -145,69 +165,69 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
 
   // gather the current positions and inclusion into cell order: one random read per point
   const size_t slots = slot_index_.size();
-  slot_position_.resize(slots);
-  slot_include_.resize(slots);
+  slot_points_.resize(slots);
   each(slots, [&](size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k) {
-      slot_position_[k] = positions[slot_index_[k]];
-      slot_include_[k] = Included(include, slot_index_[k]) ? 1 : 0;
+      const uint32_t i = slot_index_[k];
+      slot_points_[k] = {positions[i], i, Included(include, i) ? 1u : 0u};
     }
   });
 
   // exact graph: each point's candidates (sorted by index) filtered by the current distances
-  // and inclusion, swept in cell order; the kept ones are packed at the front of each list
+  // and inclusion, swept in cell order; the kept ones are packed at the front of each list,
+  // and those after the point itself (its links, j > i) counted on the way
   const double r2 = range_m * range_m;
   kept_.resize(slot_candidates_.size());
   kept_count_.resize(slots);
+  later_count_.resize(slots);
   each(slots, [&](size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k) {
-      uint32_t kept = 0;
-      if (slot_include_[k]) {
-        const Vec3 p = slot_position_[k];
+      uint32_t kept = 0, later = 0;
+      const SlotPoint self = slot_points_[k];
+      if (self.include != 0) {
         const uint32_t base = slot_offsets_[k];
         for (uint32_t c = base; c < slot_offsets_[k + 1]; ++c) {
-          const uint32_t s = slot_candidates_[c];
-          kept_[base + kept] = slot_index_[s];
-          kept += (slot_include_[s] && SquaredNorm(slot_position_[s] - p) <= r2) ? 1 : 0;
+          const SlotPoint& other = slot_points_[slot_candidates_[c]];
+          kept_[base + kept] = other.index;
+          const uint32_t keep =
+              (other.include != 0 && SquaredNorm(other.position - self.position) <= r2) ? 1 : 0;
+          kept += keep;
+          later += other.index > self.index ? keep : 0;
         }
       }
       kept_count_[k] = kept;
+      later_count_[k] = later;
     }
   });
 
-  // CSR in index order: the offsets (and the links' offsets: the j > i of each sorted list)
-  // on one thread, the lists copied in parallel
-  offsets_.resize(n + 1);
-  offsets_[0] = 0;
+  // each point's list stays where the filter packed it; only where it starts, its length and
+  // (for the links) the prefix sums of the later counts are written, in index order
+  lists_ = kept_.data();
+  list_begin_.resize(n);
+  list_count_.resize(n);
   if (links != nullptr) link_offsets_.resize(n + 1);
   size_t m = 0, e = 0;
   for (uint32_t i = 0; i < n; ++i) {
     const uint32_t k = point_slot_[i];
-    const uint32_t count = k != kExcluded ? kept_count_[k] : 0;
+    const bool in_grid = k != kExcluded;
+    list_begin_[i] = in_grid ? slot_offsets_[k] : 0;
+    list_count_[i] = in_grid ? kept_count_[k] : 0;
+    m += list_count_[i];
     if (links != nullptr) {
       link_offsets_[i] = static_cast<uint32_t>(e);
-      const uint32_t* list = count > 0 ? kept_.data() + slot_offsets_[k] : nullptr;
-      e += static_cast<size_t>(list + count - std::upper_bound(list, list + count, i));
+      e += in_grid ? later_count_[k] : 0;
     }
-    m += count;
-    offsets_[i + 1] = static_cast<uint32_t>(m);
   }
-  adjacency_.resize(m);
-  if (links != nullptr) links->resize(e);
+  edges_ = m / 2;
+  if (links == nullptr) return;
+  link_offsets_[n] = static_cast<uint32_t>(e);
+  links->resize(e);
   each(n, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
-      const uint32_t k = point_slot_[i];
-      if (k == kExcluded) continue;
-      const uint32_t* list = kept_.data() + slot_offsets_[k];
-      std::copy(list, list + kept_count_[k], adjacency_.begin() + offsets_[i]);
-      if (links != nullptr) {
-        auto out = links->begin() + link_offsets_[i];
-        for (const uint32_t* j =
-                 std::upper_bound(list, list + kept_count_[k], static_cast<uint32_t>(i));
-             j != list + kept_count_[k]; ++j) {
-          *out++ = {static_cast<uint32_t>(i), *j};
-        }
-      }
+      const uint32_t first = link_offsets_[i], count = link_offsets_[i + 1] - first;
+      const uint32_t* tail = lists_ + list_begin_[i] + list_count_[i] - count;
+      auto out = links->begin() + first;
+      for (uint32_t t = 0; t < count; ++t) *out++ = {static_cast<uint32_t>(i), tail[t]};
     }
   });
 }
@@ -272,6 +292,7 @@ void CommGraph::BuildBruteForce(std::span<const Vec3> positions, std::span<const
     }
     offsets_[i + 1] = static_cast<uint32_t>(adjacency_.size());
   }
+  UseCsr();
 }
 
 void CommGraph::Links(std::vector<std::pair<uint32_t, uint32_t>>& links) const {

@@ -84,14 +84,16 @@ class CommGraph {
 
   /// Neighbours of point i, sorted by index (empty for an excluded point).
   std::span<const uint32_t> Neighbours(uint32_t i) const {
-    return {adjacency_.data() + offsets_[i], adjacency_.data() + offsets_[i + 1]};
+    return {lists_ + list_begin_[i], list_count_[i]};
   }
+  /// Every point, in the order their lists are stored: by grid cell after Update (neighbouring
+  /// points together), by index after Build. Walking the lists in this order reads them in
+  /// sequence, and the neighbours of consecutive points mostly overlap.
+  std::span<const uint32_t> ListOrder() const { return list_order_; }
   /// Number of points the graph was built over (included or not).
-  uint32_t size() const {
-    return static_cast<uint32_t>(offsets_.empty() ? 0 : offsets_.size() - 1);
-  }
+  uint32_t size() const { return static_cast<uint32_t>(list_begin_.size()); }
   /// Number of undirected edges.
-  size_t edge_count() const { return adjacency_.size() / 2; }
+  size_t edge_count() const { return edges_; }
   /// Writes every edge once as (i, j) with i < j, in ascending order, into links (reusing it).
   void Links(std::vector<std::pair<uint32_t, uint32_t>>& links) const;
 
@@ -100,8 +102,18 @@ class CommGraph {
   void BuildLists(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m,
                   std::vector<uint32_t>& offsets, std::vector<uint32_t>& adjacency);
 
+  // points Neighbours(i) at Build's CSR lists
+  void UseCsr();
+
   UniformGrid grid_;
-  std::vector<uint32_t> offsets_;  // CSR: Neighbours(i) = adjacency_[offsets_[i], offsets_[i+1])
+  // Neighbours(i) = lists_[list_begin_[i], + list_count_[i]): Build's CSR (adjacency_), or the
+  // lists Update's filter packed in place (kept_)
+  const uint32_t* lists_ = nullptr;
+  std::vector<uint32_t> list_begin_;
+  std::vector<uint32_t> list_count_;
+  std::vector<uint32_t> list_order_;
+  size_t edges_ = 0;
+  std::vector<uint32_t> offsets_;  // Build's CSR: adjacency_[offsets_[i], offsets_[i+1])
   std::vector<uint32_t> adjacency_;
   std::vector<uint32_t> scratch_;        // each pair once: later neighbours of each cell slot
   std::vector<uint32_t> scratch_start_;  // where cell slot k's list starts in scratch_
@@ -116,11 +128,17 @@ class CommGraph {
   std::vector<uint32_t> point_slot_;       // cell slot of each point (~0 when not in the grid)
   std::vector<uint32_t> slot_offsets_;     // the candidate lists by cell slot (CSR) ...
   std::vector<uint32_t> slot_candidates_;  // ... naming cell slots, each list sorted by index
-  std::vector<Vec3> slot_position_;        // current positions in cell order
-  std::vector<uint8_t> slot_include_;      // current inclusion in cell order
-  std::vector<uint32_t> kept_;             // filtered lists (point indices), at slot_offsets_
-  std::vector<uint32_t> kept_count_;       // length of each filtered list
-  std::vector<uint32_t> link_offsets_;     // where each point's links (j > i) start
+  // a point in cell order: what the filter reads of a candidate, in one cache line
+  struct SlotPoint {
+    Vec3 position;     // current
+    uint32_t index;    // point index
+    uint32_t include;  // currently included (1) or not (0)
+  };
+  std::vector<SlotPoint> slot_points_;
+  std::vector<uint32_t> kept_;          // filtered lists (point indices), at slot_offsets_
+  std::vector<uint32_t> kept_count_;    // length of each filtered list
+  std::vector<uint32_t> later_count_;   // of them, the indices after the slot's own point
+  std::vector<uint32_t> link_offsets_;  // where each point's links (j > i) start
   double built_range_m_ = -1.0;
   double built_skin_m_ = 0.0;
 };

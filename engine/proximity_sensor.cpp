@@ -25,8 +25,11 @@ void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec
     d[3] = region_.max.y - p.y, d[4] = p.z - region_.min.z, d[5] = region_.max.z - p.z;
   };
 
-  // how many sightings each vehicle gets, then where they go (CSR)
-  vehicle_offsets_.resize(n + 1);
+  // how many sightings each vehicle gets, then where they go: the vehicles' sightings in the
+  // order of the neighbour lists (by cell, so the fill below reads lists and positions close
+  // together), the walls by vehicle id (CSR)
+  vehicle_begin_.resize(n);
+  vehicle_count_.resize(n);
   wall_offsets_.resize(n + 1);
   pool.For(
       n,
@@ -37,39 +40,52 @@ void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec
           faces(positions[i], d);
           for (double f : d) walls += f <= range_m_ ? 1 : 0;
         }
-        vehicle_offsets_[i + 1] =
+        vehicle_count_[i] =
             senses(i) ? static_cast<uint32_t>(pairs_.Neighbours(static_cast<uint32_t>(i)).size())
                       : 0;
         wall_offsets_[i + 1] = walls;
       },
       kMinParallelCheap);
-  vehicle_offsets_[0] = wall_offsets_[0] = 0;
-  for (uint32_t i = 0; i < n; ++i) {
-    vehicle_offsets_[i + 1] += vehicle_offsets_[i];
-    wall_offsets_[i + 1] += wall_offsets_[i];
+  const std::span<const uint32_t> order = pairs_.ListOrder();
+  uint32_t sightings = 0;
+  for (uint32_t i : order) {
+    vehicle_begin_[i] = sightings;
+    sightings += vehicle_count_[i];
   }
-  vehicles_.resize(vehicle_offsets_[n]);
+  wall_offsets_[0] = 0;
+  for (uint32_t i = 0; i < n; ++i) wall_offsets_[i + 1] += wall_offsets_[i];
+  vehicles_.resize(sightings);
   walls_.resize(wall_offsets_[n]);
 
   // each vehicle fills its own slots: the others in id order, then the walls in face order,
   // normal into the region; with noise, in id order on one thread (one seeded stream)
   const bool noisy = noise_m_ > 0.0;
+  nearest2_.resize(n);
   auto fill = [&](size_t i) {
-    if (!senses(i)) return;
+    const Vec3 p = positions[i];
+    double nearest2 = std::numeric_limits<double>::infinity();
+    if (!senses(i)) {
+      for (uint32_t j : pairs_.Neighbours(static_cast<uint32_t>(i)))
+        nearest2 = std::min(nearest2, SquaredNorm(positions[j] - p));
+      nearest2_[i] = nearest2;
+      return;
+    }
     auto noise = [&] {
       return Vec3{noise_rng_.Normal(0.0, noise_m_), noise_rng_.Normal(0.0, noise_m_),
                   noise_rng_.Normal(0.0, noise_m_)};
     };
-    const Vec3 p = positions[i];
-    ProximitySighting* out = vehicles_.data() + vehicle_offsets_[i];
+    ProximitySighting* out = vehicles_.data() + vehicle_begin_[i];
     for (uint32_t j : pairs_.Neighbours(static_cast<uint32_t>(i))) {
-      ProximitySighting s{positions[j] - p, velocities[j] - velocities[i], radius_m};
+      const Vec3 offset = positions[j] - p;
+      nearest2 = std::min(nearest2, SquaredNorm(offset));
+      ProximitySighting s{offset, velocities[j] - velocities[i], radius_m};
       if (noisy) {
         s.relative_position_m += noise();
         s.relative_velocity_m_s += noise();
       }
       *out++ = s;
     }
+    nearest2_[i] = nearest2;
     double d[6];
     faces(p, d);
     WallSighting* wall = walls_.data() + wall_offsets_[i];
@@ -84,18 +100,39 @@ void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec
   if (noisy) {
     for (uint32_t i = 0; i < n; ++i) fill(i);
   } else {
-    pool.For(n, fill, kMinParallelCheap);
+    pool.For(
+        n, [&](size_t k) { fill(order[k]); }, kMinParallelCheap);
   }
 }
 
-double ProximitySensor::SmallestGap(std::span<const Vec3> positions, double radius_m) const {
-  double smallest2 = std::numeric_limits<double>::infinity();
-  for (uint32_t i = 0; i < pairs_.size(); ++i) {
+double ProximitySensor::SmallestGap(std::span<const Vec3> positions, double radius_m,
+                                    double max_step_m) const {
+  const uint32_t n = pairs_.size();
+  // a pair i–j at distance d at the Sense is now at least d − 2·max_step apart (a hair less, so
+  // rounding never skips a pair that could be the closest)
+  const double reach_m = 2.0 * max_step_m * (1.0 + 1e-9) + 1e-9;
+  auto may_beat = [&](uint32_t i, double best2) {
+    const double lower = std::sqrt(nearest2_[i]) * (1.0 - 1e-12) - reach_m;
+    return lower <= 0.0 || lower * lower <= best2;
+  };
+  auto closest2 = [&](uint32_t i, bool later_only, double best2) {
     for (uint32_t j : pairs_.Neighbours(i)) {
-      if (j > i) smallest2 = std::min(smallest2, SquaredNorm(positions[j] - positions[i]));
+      if (!later_only || j > i) best2 = std::min(best2, SquaredNorm(positions[j] - positions[i]));
     }
+    return best2;
+  };
+  // first the pairs of the vehicle that had the closest one, for a small bound; then every pair
+  // (once, from its lower index) that may still come below it
+  double best2 = std::numeric_limits<double>::infinity();
+  uint32_t seed = n;
+  for (uint32_t i = 0; i < n; ++i) {
+    if (seed == n || nearest2_[i] < nearest2_[seed]) seed = i;
   }
-  return std::sqrt(smallest2) - 2.0 * radius_m;
+  if (seed < n) best2 = closest2(seed, false, best2);
+  for (uint32_t i = 0; i < n; ++i) {
+    if (may_beat(i, best2)) best2 = closest2(i, true, best2);
+  }
+  return std::sqrt(best2) - 2.0 * radius_m;
 }
 
 }  // namespace swarm3d::engine

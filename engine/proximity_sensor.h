@@ -30,15 +30,18 @@ class ProximitySensor {
              std::span<const uint8_t> sensing, double radius_m, WorkerPool& pool);
 
   std::span<const ProximitySighting> Vehicles(uint32_t i) const {
-    return {vehicles_.data() + vehicle_offsets_[i], vehicles_.data() + vehicle_offsets_[i + 1]};
+    return {vehicles_.data() + vehicle_begin_[i], vehicle_count_[i]};
   }
   std::span<const WallSighting> Walls(uint32_t i) const {
     return {walls_.data() + wall_offsets_[i], walls_.data() + wall_offsets_[i + 1]};
   }
 
   /// The smallest centre distance, minus 2·radius_m, of the pairs found by the last Sense at
-  /// positions (after the physics step); +∞ when no pair was within range.
-  double SmallestGap(std::span<const Vec3> positions, double radius_m) const;
+  /// positions (after the physics step); +∞ when no pair was within range. max_step_m bounds
+  /// how far any vehicle has moved since the Sense: pairs that were farther apart then than
+  /// the closest pair now plus twice that are not measured again (the same value as measuring
+  /// every pair, in a fraction of the time).
+  double SmallestGap(std::span<const Vec3> positions, double radius_m, double max_step_m) const;
 
   double range_m() const { return range_m_; }
 
@@ -50,9 +53,11 @@ class ProximitySensor {
   Rng noise_rng_;
   CommGraph pairs_;  // every pair of vehicles within range
   std::vector<ProximitySighting> vehicles_;
-  std::vector<uint32_t> vehicle_offsets_;
+  std::vector<uint32_t> vehicle_begin_;  // vehicle i's sightings: [begin, + count) of vehicles_,
+  std::vector<uint32_t> vehicle_count_;  // stored in the neighbour lists' (cell) order
   std::vector<WallSighting> walls_;
   std::vector<uint32_t> wall_offsets_;
+  std::vector<double> nearest2_;  // squared distance of each vehicle's closest pair at the Sense
 };
 
 }  // namespace swarm3d::engine

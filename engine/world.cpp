@@ -129,7 +129,9 @@ struct World::Impl {
   std::vector<Vec3> velocities;
   // wall contacts: the faces each vehicle touches (bit f for face f), for contact onsets
   std::vector<uint8_t> wall_touch;
-  std::vector<uint64_t> wall_onsets;  // per worker chunk, summed after
+  std::vector<uint64_t> wall_onsets;    // per worker chunk, summed after
+  std::vector<double> chunk_farthest2;  // per worker chunk: the longest squared step (ReadBack)
+  double max_step_m = 0.0;              // the farthest any vehicle moved in the last step
 
   // contacts: candidate pairs within r_i + r_j + slop, and the pairs in contact (i < j, sorted)
   double contact_slop_m = 0.0;
@@ -210,6 +212,7 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned
   chunk_sightings.resize(workers.threads());
   chunk_first.assign(workers.threads(), 0);
   wall_onsets.assign(workers.threads(), 0);
+  chunk_farthest2.assign(workers.threads(), 0.0);
 
   // failures at given times, as the first tick starting at or after the time
   fail_tick.assign(n, kNever);
@@ -355,15 +358,24 @@ void World::Impl::StepPhysics() { physics.Step(config.dt_s); }
 
 void World::Impl::ReadBack() {
   const double inv_dt = 1.0 / config.dt_s;
-  workers.For(
+  // with the farthest any vehicle moved, per chunk (the largest is the same for any split)
+  const unsigned chunks = workers.ForRanges(
       vehicles.size(),
-      [&](size_t i) {
-        vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
-        const Vec3 p = snapshot.vehicles[i].pose.position_m;
-        velocities[i] = (p - positions[i]) * inv_dt;
-        positions[i] = p;
+      [&](unsigned chunk, size_t first, size_t last) {
+        double farthest2 = 0.0;
+        for (size_t i = first; i < last; ++i) {
+          vehicles[i].ReadBack(config.dt_s, snapshot.vehicles[i]);
+          const Vec3 p = snapshot.vehicles[i].pose.position_m;
+          const Vec3 step = p - positions[i];
+          farthest2 = std::max(farthest2, SquaredNorm(step));
+          velocities[i] = step * inv_dt;
+          positions[i] = p;
+        }
+        chunk_farthest2[chunk] = farthest2;
       },
       kMinParallelCheap);
+  max_step_m =
+      std::sqrt(*std::max_element(chunk_farthest2.begin(), chunk_farthest2.begin() + chunks));
 }
 
 void World::Impl::DetectTargets(double time_s, uint64_t round) {
@@ -456,7 +468,7 @@ void World::Impl::DetectContacts() {
   const double touch_m = 2.0 * config.profile.radius_m;
   // the smallest gap between two vehicle surfaces so far, over the pairs the proximity sensor
   // found this tick (every pair of bodies closer than its range before the step)
-  const double gap_m = proximity.SmallestGap(positions, config.profile.radius_m);
+  const double gap_m = proximity.SmallestGap(positions, config.profile.radius_m, max_step_m);
   snapshot.min_separation_m = std::min(snapshot.min_separation_m, gap_m);
 
   // no contact to follow, and a gap even between the closest of those pairs: no two bodies

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "engine/rng.h"
@@ -14,6 +15,14 @@ std::vector<Vec3> RandomPoints(size_t n, const Box& box, uint64_t seed) {
   std::vector<Vec3> points(n);
   for (Vec3& p : points) p = rng.InBox(box);
   return points;
+}
+
+// ListOrder names every point once
+void ExpectListOrderIsAPermutation(const CommGraph& g) {
+  std::vector<uint32_t> order(g.ListOrder().begin(), g.ListOrder().end());
+  std::sort(order.begin(), order.end());
+  ASSERT_EQ(order.size(), g.size());
+  for (uint32_t i = 0; i < order.size(); ++i) ASSERT_EQ(order[i], i);
 }
 
 void ExpectSameGraph(const CommGraph& a, const CommGraph& b) {
@@ -124,6 +133,8 @@ TEST(CommGraph, UpdateEqualsBruteForceAsPointsMoveAndDrop) {
       brute.BuildBruteForce(points, include, 2.5);
       SCOPED_TRACE(step);
       ExpectSameGraph(updated, brute);
+      ExpectListOrderIsAPermutation(updated);
+      ExpectListOrderIsAPermutation(brute);
       if (step % 2 == 0) {
         brute.Links(expected_links);
         EXPECT_EQ(links, expected_links);
