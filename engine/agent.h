@@ -39,7 +39,7 @@ struct Observation {
   VehicleState self;
   std::span<const Message> inbox;             ///< messages sent at the previous round boundary
   std::span<const TargetSighting> sightings;  ///< targets within R_s of this vehicle now
-  std::span<const ProximitySighting> proximity;  ///< other vehicles within proximity range now
+  ProximityView proximity;                       ///< other vehicles within proximity range now
   std::span<const WallSighting> walls;           ///< region walls within proximity range now
 };
 

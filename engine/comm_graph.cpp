@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <type_traits>
 
 namespace swarm3d::engine {
 
@@ -87,26 +89,30 @@ void CommGraph::Build(std::span<const Vec3> positions, std::span<const uint8_t> 
                       double range_m) {
   BuildLists(positions, include, range_m, offsets_, adjacency_);
   built_range_m_ = -1.0;  // any candidate lists of Update are stale now
-  UseCsr();
+  UseCsr(positions);
 }
 
-void CommGraph::UseCsr() {
+void CommGraph::UseCsr(std::span<const Vec3> positions) {
   const size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
   lists_ = adjacency_.data();
   list_begin_.resize(n);
   list_count_.resize(n);
-  list_order_.resize(n);
+  closest2_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     list_begin_[i] = offsets_[i];
     list_count_[i] = offsets_[i + 1] - offsets_[i];
-    list_order_[i] = static_cast<uint32_t>(i);
+    double closest2 = std::numeric_limits<double>::infinity();
+    for (uint32_t a = offsets_[i]; a < offsets_[i + 1]; ++a)
+      closest2 = std::min(closest2, SquaredNorm(positions[adjacency_[a]] - positions[i]));
+    closest2_[i] = closest2;
   }
   edges_ = adjacency_.size() / 2;
 }
 
 void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t> include,
                        double range_m, double skin_m,
-                       std::vector<std::pair<uint32_t, uint32_t>>* links, WorkerPool* pool) {
+                       std::vector<std::pair<uint32_t, uint32_t>>* links, WorkerPool* pool,
+                       bool closest) {
   // the per-point passes below write only their own slots: on the pool's threads when given
   auto each = [pool](size_t count, const std::function<void(size_t, size_t)>& range) {
     if (pool == nullptr || count < kMinParallelCheap) {
@@ -145,11 +151,6 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
     slot_index_.assign(order.begin(), order.end());
     point_slot_.assign(n, kExcluded);
     for (uint32_t k = 0; k < slot_index_.size(); ++k) point_slot_[slot_index_[k]] = k;
-    // the lists' order: the grid's points by cell, then those outside it (their lists empty)
-    list_order_.assign(slot_index_.begin(), slot_index_.end());
-    for (uint32_t i = 0; i < n; ++i) {
-      if (point_slot_[i] == kExcluded) list_order_.push_back(i);
-    }
     slot_offsets_.resize(slot_index_.size() + 1);
     slot_candidates_.resize(candidates_.size());
     uint32_t c = 0;
@@ -175,28 +176,48 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
 
   // exact graph: each point's candidates (sorted by index) filtered by the current distances
   // and inclusion, swept in cell order; the kept ones are packed at the front of each list,
-  // and those after the point itself (its links, j > i) counted on the way
+  // and those after the point itself (its links, j > i) and the closest one found on the way
   const double r2 = range_m * range_m;
+  constexpr double kNone = std::numeric_limits<double>::infinity();
   kept_.resize(slot_candidates_.size());
   kept_count_.resize(slots);
   later_count_.resize(slots);
-  each(slots, [&](size_t begin, size_t end) {
+  slot_closest2_.resize(slots);
+  // (the closest only when asked: its running minimum is a chain of dependent instructions
+  // through every candidate, a third of the filter's time)
+  auto filter = [&](auto with_closest, size_t begin, size_t end) {
     for (size_t k = begin; k < end; ++k) {
       uint32_t kept = 0, later = 0;
+      uint64_t closest_bits = ~uint64_t{0};
       const SlotPoint self = slot_points_[k];
       if (self.include != 0) {
         const uint32_t base = slot_offsets_[k];
         for (uint32_t c = base; c < slot_offsets_[k + 1]; ++c) {
           const SlotPoint& other = slot_points_[slot_candidates_[c]];
           kept_[base + kept] = other.index;
-          const uint32_t keep =
-              (other.include != 0 && SquaredNorm(other.position - self.position) <= r2) ? 1 : 0;
+          const double d2 = SquaredNorm(other.position - self.position);
+          const uint32_t keep = (other.include != 0 && d2 <= r2) ? 1 : 0;
           kept += keep;
           later += other.index > self.index ? keep : 0;
+          if constexpr (decltype(with_closest)::value) {
+            // as unsigned integers, squared distances (≥ 0) order as the doubles do; a
+            // candidate not kept counts as all ones. An integer minimum is a short chain
+            const uint64_t bits = std::bit_cast<uint64_t>(d2) | (uint64_t{0} - (1 - keep));
+            closest_bits = std::min(closest_bits, bits);
+          }
         }
       }
       kept_count_[k] = kept;
       later_count_[k] = later;
+      slot_closest2_[k] =
+          closest_bits == ~uint64_t{0} ? kNone : std::bit_cast<double>(closest_bits);
+    }
+  };
+  each(slots, [&](size_t begin, size_t end) {
+    if (closest) {
+      filter(std::true_type{}, begin, end);
+    } else {
+      filter(std::false_type{}, begin, end);
     }
   });
 
@@ -205,6 +226,7 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
   lists_ = kept_.data();
   list_begin_.resize(n);
   list_count_.resize(n);
+  closest2_.resize(n);
   if (links != nullptr) link_offsets_.resize(n + 1);
   size_t m = 0, e = 0;
   for (uint32_t i = 0; i < n; ++i) {
@@ -212,6 +234,7 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
     const bool in_grid = k != kExcluded;
     list_begin_[i] = in_grid ? slot_offsets_[k] : 0;
     list_count_[i] = in_grid ? kept_count_[k] : 0;
+    closest2_[i] = in_grid ? slot_closest2_[k] : kNone;
     m += list_count_[i];
     if (links != nullptr) {
       link_offsets_[i] = static_cast<uint32_t>(e);
@@ -292,7 +315,7 @@ void CommGraph::BuildBruteForce(std::span<const Vec3> positions, std::span<const
     }
     offsets_[i + 1] = static_cast<uint32_t>(adjacency_.size());
   }
-  UseCsr();
+  UseCsr(positions);
 }
 
 void CommGraph::Links(std::vector<std::pair<uint32_t, uint32_t>>& links) const {

@@ -75,9 +75,10 @@ class CommGraph {
   /// a cheap O(N) filter on most calls when the points move little between calls. When links
   /// is given, it also receives the edges as Links would write them (in the same pass).
   /// With a pool, its per-point passes run on the pool's threads (the same graph for any count).
+  /// closest: also find each point's closest neighbour (ClosestSquared).
   void Update(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m,
               double skin_m, std::vector<std::pair<uint32_t, uint32_t>>* links = nullptr,
-              WorkerPool* pool = nullptr);
+              WorkerPool* pool = nullptr, bool closest = false);
   /// Builds the same graph by checking every pair, O(N²); for tests and benchmarks.
   void BuildBruteForce(std::span<const Vec3> positions, std::span<const uint8_t> include,
                        double range_m);
@@ -86,10 +87,10 @@ class CommGraph {
   std::span<const uint32_t> Neighbours(uint32_t i) const {
     return {lists_ + list_begin_[i], list_count_[i]};
   }
-  /// Every point, in the order their lists are stored: by grid cell after Update (neighbouring
-  /// points together), by index after Build. Walking the lists in this order reads them in
-  /// sequence, and the neighbours of consecutive points mostly overlap.
-  std::span<const uint32_t> ListOrder() const { return list_order_; }
+  /// Squared distance from point i to its closest neighbour (+∞ without one), at the positions
+  /// the graph was last built or updated at; after an Update only when it was asked for
+  /// (closest = true), +∞ otherwise.
+  double ClosestSquared(uint32_t i) const { return closest2_[i]; }
   /// Number of points the graph was built over (included or not).
   uint32_t size() const { return static_cast<uint32_t>(list_begin_.size()); }
   /// Number of undirected edges.
@@ -102,8 +103,8 @@ class CommGraph {
   void BuildLists(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m,
                   std::vector<uint32_t>& offsets, std::vector<uint32_t>& adjacency);
 
-  // points Neighbours(i) at Build's CSR lists
-  void UseCsr();
+  // points Neighbours(i) at Build's CSR lists, with each point's closest neighbour at positions
+  void UseCsr(std::span<const Vec3> positions);
 
   UniformGrid grid_;
   // Neighbours(i) = lists_[list_begin_[i], + list_count_[i]): Build's CSR (adjacency_), or the
@@ -111,7 +112,7 @@ class CommGraph {
   const uint32_t* lists_ = nullptr;
   std::vector<uint32_t> list_begin_;
   std::vector<uint32_t> list_count_;
-  std::vector<uint32_t> list_order_;
+  std::vector<double> closest2_;
   size_t edges_ = 0;
   std::vector<uint32_t> offsets_;  // Build's CSR: adjacency_[offsets_[i], offsets_[i+1])
   std::vector<uint32_t> adjacency_;
@@ -138,6 +139,7 @@ class CommGraph {
   std::vector<uint32_t> kept_;          // filtered lists (point indices), at slot_offsets_
   std::vector<uint32_t> kept_count_;    // length of each filtered list
   std::vector<uint32_t> later_count_;   // of them, the indices after the slot's own point
+  std::vector<double> slot_closest2_;   // squared distance to the closest kept one
   std::vector<uint32_t> link_offsets_;  // where each point's links (j > i) start
   double built_range_m_ = -1.0;
   double built_skin_m_ = 0.0;

@@ -17,7 +17,7 @@ ProximitySensor::ProximitySensor(const Box& region, double range_m, double noise
 void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec3> velocities,
                             std::span<const uint8_t> sensing, double radius_m, WorkerPool& pool) {
   const auto n = static_cast<uint32_t>(positions.size());
-  pairs_.Update(positions, {}, range_m_, skin_m_, nullptr, &pool);
+  pairs_.Update(positions, {}, range_m_, skin_m_, nullptr, &pool, true);
   auto senses = [&](size_t i) { return sensing.empty() || sensing[i] != 0; };
   // the walls: distance from the centre to each face (−x, +x, −y, +y, −z, +z)
   auto faces = [&](const Vec3& p, double(&d)[6]) {
@@ -25,83 +25,67 @@ void ProximitySensor::Sense(std::span<const Vec3> positions, std::span<const Vec
     d[3] = region_.max.y - p.y, d[4] = p.z - region_.min.z, d[5] = region_.max.z - p.z;
   };
 
-  // how many sightings each vehicle gets, then where they go: the vehicles' sightings in the
-  // order of the neighbour lists (by cell, so the fill below reads lists and positions close
-  // together), the walls by vehicle id (CSR)
-  vehicle_begin_.resize(n);
-  vehicle_count_.resize(n);
-  wall_offsets_.resize(n + 1);
-  pool.For(
-      n,
-      [&](size_t i) {
-        uint32_t walls = 0;
-        if (senses(i)) {
-          double d[6];
-          faces(positions[i], d);
-          for (double f : d) walls += f <= range_m_ ? 1 : 0;
-        }
-        vehicle_count_[i] =
-            senses(i) ? static_cast<uint32_t>(pairs_.Neighbours(static_cast<uint32_t>(i)).size())
-                      : 0;
-        wall_offsets_[i + 1] = walls;
-      },
-      kMinParallelCheap);
-  const std::span<const uint32_t> order = pairs_.ListOrder();
-  uint32_t sightings = 0;
-  for (uint32_t i : order) {
-    vehicle_begin_[i] = sightings;
-    sightings += vehicle_count_[i];
-  }
-  wall_offsets_[0] = 0;
-  for (uint32_t i = 0; i < n; ++i) wall_offsets_[i + 1] += wall_offsets_[i];
-  vehicles_.resize(sightings);
-  walls_.resize(wall_offsets_[n]);
+  // what the views of the vehicles read (proximity.h), unless noise makes them stored
+  positions_ = positions.data();
+  velocities_ = velocities.data();
+  radius_m_ = radius_m;
+  noisy_ = noise_m_ > 0.0;
 
-  // each vehicle fills its own slots: the others in id order, then the walls in face order,
-  // normal into the region; with noise, in id order on one thread (one seeded stream)
-  const bool noisy = noise_m_ > 0.0;
-  nearest2_.resize(n);
-  auto fill = [&](size_t i) {
-    const Vec3 p = positions[i];
-    double nearest2 = std::numeric_limits<double>::infinity();
-    if (!senses(i)) {
-      for (uint32_t j : pairs_.Neighbours(static_cast<uint32_t>(i)))
-        nearest2 = std::min(nearest2, SquaredNorm(positions[j] - p));
-      nearest2_[i] = nearest2;
-      return;
+  // how many of the others each vehicle sees; with noise, where its stored sightings go (CSR)
+  vehicle_count_.resize(n);
+  wall_count_.resize(n);
+  walls_.resize(6 * static_cast<size_t>(n));
+  auto count = [&](size_t i) {
+    vehicle_count_[i] =
+        senses(i) ? static_cast<uint32_t>(pairs_.Neighbours(static_cast<uint32_t>(i)).size()) : 0;
+  };
+  if (noisy_) {
+    vehicle_begin_.resize(n);
+    uint32_t stored = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      count(i);
+      vehicle_begin_[i] = stored;
+      stored += vehicle_count_[i];
     }
+    vehicles_.resize(stored);
+  }
+
+  // each vehicle writes its own walls into its six slots, in face order, normal into the
+  // region; with noise it first stores its sightings of the others, and all of it runs in id
+  // order on one thread (one seeded stream)
+  auto fill = [&](size_t i) {
+    if (!noisy_) count(i);
+    wall_count_[i] = 0;
+    if (!senses(i)) return;
+    const Vec3 p = positions[i];
     auto noise = [&] {
       return Vec3{noise_rng_.Normal(0.0, noise_m_), noise_rng_.Normal(0.0, noise_m_),
                   noise_rng_.Normal(0.0, noise_m_)};
     };
-    ProximitySighting* out = vehicles_.data() + vehicle_begin_[i];
-    for (uint32_t j : pairs_.Neighbours(static_cast<uint32_t>(i))) {
-      const Vec3 offset = positions[j] - p;
-      nearest2 = std::min(nearest2, SquaredNorm(offset));
-      ProximitySighting s{offset, velocities[j] - velocities[i], radius_m};
-      if (noisy) {
+    if (noisy_) {
+      ProximitySighting* out = vehicles_.data() + vehicle_begin_[i];
+      for (uint32_t j : pairs_.Neighbours(static_cast<uint32_t>(i))) {
+        ProximitySighting s{positions[j] - p, velocities[j] - velocities[i], radius_m};
         s.relative_position_m += noise();
         s.relative_velocity_m_s += noise();
+        *out++ = s;
       }
-      *out++ = s;
     }
-    nearest2_[i] = nearest2;
     double d[6];
     faces(p, d);
-    WallSighting* wall = walls_.data() + wall_offsets_[i];
+    WallSighting* wall = walls_.data() + 6 * i;
     for (int f = 0; f < 6; ++f) {
       if (d[f] > range_m_) continue;
       Vec3 normal;
       const double sign = f % 2 == 0 ? 1.0 : -1.0;
       (f / 2 == 0 ? normal.x : (f / 2 == 1 ? normal.y : normal.z)) = sign;
-      *wall++ = {normal, noisy ? d[f] + noise_rng_.Normal(0.0, noise_m_) : d[f]};
+      wall[wall_count_[i]++] = {normal, noisy_ ? d[f] + noise_rng_.Normal(0.0, noise_m_) : d[f]};
     }
   };
-  if (noisy) {
+  if (noisy_) {
     for (uint32_t i = 0; i < n; ++i) fill(i);
   } else {
-    pool.For(
-        n, [&](size_t k) { fill(order[k]); }, kMinParallelCheap);
+    pool.For(n, fill, kMinParallelCheap);
   }
 }
 
@@ -112,7 +96,7 @@ double ProximitySensor::SmallestGap(std::span<const Vec3> positions, double radi
   // rounding never skips a pair that could be the closest)
   const double reach_m = 2.0 * max_step_m * (1.0 + 1e-9) + 1e-9;
   auto may_beat = [&](uint32_t i, double best2) {
-    const double lower = std::sqrt(nearest2_[i]) * (1.0 - 1e-12) - reach_m;
+    const double lower = std::sqrt(pairs_.ClosestSquared(i)) * (1.0 - 1e-12) - reach_m;
     return lower <= 0.0 || lower * lower <= best2;
   };
   auto closest2 = [&](uint32_t i, bool later_only, double best2) {
@@ -126,7 +110,7 @@ double ProximitySensor::SmallestGap(std::span<const Vec3> positions, double radi
   double best2 = std::numeric_limits<double>::infinity();
   uint32_t seed = n;
   for (uint32_t i = 0; i < n; ++i) {
-    if (seed == n || nearest2_[i] < nearest2_[seed]) seed = i;
+    if (seed == n || pairs_.ClosestSquared(i) < pairs_.ClosestSquared(seed)) seed = i;
   }
   if (seed < n) best2 = closest2(seed, false, best2);
   for (uint32_t i = 0; i < n; ++i) {

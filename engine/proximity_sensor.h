@@ -29,11 +29,18 @@ class ProximitySensor {
   void Sense(std::span<const Vec3> positions, std::span<const Vec3> velocities,
              std::span<const uint8_t> sensing, double radius_m, WorkerPool& pool);
 
-  std::span<const ProximitySighting> Vehicles(uint32_t i) const {
-    return {vehicles_.data() + vehicle_begin_[i], vehicle_count_[i]};
+  /// Vehicle i's sightings of the others, in id order (none when it does not sense). Without
+  /// noise, worked out on access from the positions and velocities given to the last Sense,
+  /// which must stay as they were while the view is read.
+  ProximityView Vehicles(uint32_t i) const {
+    if (noisy_) {
+      return std::span<const ProximitySighting>(vehicles_.data() + vehicle_begin_[i],
+                                                vehicle_count_[i]);
+    }
+    return {pairs_.Neighbours(i).data(), vehicle_count_[i], i, positions_, velocities_, radius_m_};
   }
   std::span<const WallSighting> Walls(uint32_t i) const {
-    return {walls_.data() + wall_offsets_[i], walls_.data() + wall_offsets_[i + 1]};
+    return {walls_.data() + 6 * static_cast<size_t>(i), wall_count_[i]};
   }
 
   /// The smallest centre distance, minus 2·radius_m, of the pairs found by the last Sense at
@@ -52,12 +59,16 @@ class ProximitySensor {
   double skin_m_;
   Rng noise_rng_;
   CommGraph pairs_;  // every pair of vehicles within range
+  // what the last Sense saw, for the views
+  const Vec3* positions_ = nullptr;
+  const Vec3* velocities_ = nullptr;
+  double radius_m_ = 0.0;
+  bool noisy_ = false;
+  std::vector<uint32_t> vehicle_count_;  // sightings of each vehicle (0 when it does not sense)
+  std::vector<uint32_t> vehicle_begin_;  // with noise: where they are stored in vehicles_
   std::vector<ProximitySighting> vehicles_;
-  std::vector<uint32_t> vehicle_begin_;  // vehicle i's sightings: [begin, + count) of vehicles_,
-  std::vector<uint32_t> vehicle_count_;  // stored in the neighbour lists' (cell) order
-  std::vector<WallSighting> walls_;
-  std::vector<uint32_t> wall_offsets_;
-  std::vector<double> nearest2_;  // squared distance of each vehicle's closest pair at the Sense
+  std::vector<WallSighting> walls_;  // six slots a vehicle, the first wall_count_[i] in use
+  std::vector<uint8_t> wall_count_;
 };
 
 }  // namespace swarm3d::engine

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <vector>
 
 #include "engine/rng.h"
@@ -17,18 +16,11 @@ std::vector<Vec3> RandomPoints(size_t n, const Box& box, uint64_t seed) {
   return points;
 }
 
-// ListOrder names every point once
-void ExpectListOrderIsAPermutation(const CommGraph& g) {
-  std::vector<uint32_t> order(g.ListOrder().begin(), g.ListOrder().end());
-  std::sort(order.begin(), order.end());
-  ASSERT_EQ(order.size(), g.size());
-  for (uint32_t i = 0; i < order.size(); ++i) ASSERT_EQ(order[i], i);
-}
-
 void ExpectSameGraph(const CommGraph& a, const CommGraph& b) {
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a.edge_count(), b.edge_count());
   for (uint32_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.ClosestSquared(i), b.ClosestSquared(i)) << "closest neighbour of " << i;
     const auto na = a.Neighbours(i);
     const auto nb = b.Neighbours(i);
     ASSERT_EQ(std::vector<uint32_t>(na.begin(), na.end()),
@@ -129,12 +121,10 @@ TEST(CommGraph, UpdateEqualsBruteForceAsPointsMoveAndDrop) {
       if (step == 40) include[5] = 1;
       // every other step also asks for the links of the same pass
       updated.Update(points, include, 2.5, 1.0, step % 2 == 0 ? &links : nullptr,
-                     threads == 1 ? nullptr : &pool);
+                     threads == 1 ? nullptr : &pool, true);
       brute.BuildBruteForce(points, include, 2.5);
       SCOPED_TRACE(step);
       ExpectSameGraph(updated, brute);
-      ExpectListOrderIsAPermutation(updated);
-      ExpectListOrderIsAPermutation(brute);
       if (step % 2 == 0) {
         brute.Links(expected_links);
         EXPECT_EQ(links, expected_links);
