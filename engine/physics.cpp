@@ -61,6 +61,15 @@ class LinearMotionWorld final : public btDiscreteDynamicsWorld {
       body->setWorldTransform(next);
     }
   }
+  // a step without a contact point or a constraint leaves every velocity and transform as the
+  // solver found it, so neither the islands nor the solver need to run
+  void calculateSimulationIslands() override {
+    skip_solve_ = linear_only_ && NothingToSolve();
+    if (!skip_solve_) btDiscreteDynamicsWorld::calculateSimulationIslands();
+  }
+  void solveConstraints(btContactSolverInfo& info) override {
+    if (!skip_solve_) btDiscreteDynamicsWorld::solveConstraints(info);
+  }
   // no kinematic bodies, no motion states, no body that may sleep
   void saveKinematicState(btScalar dt) override {
     if (!linear_only_) btDiscreteDynamicsWorld::saveKinematicState(dt);
@@ -95,7 +104,18 @@ class LinearMotionWorld final : public btDiscreteDynamicsWorld {
     }
   }
 
+  // no constraint, and no manifold (a pair the narrowphase follows) holds a contact point
+  bool NothingToSolve() const {
+    if (m_constraints.size() > 0) return false;
+    const int manifolds = m_dispatcher1->getNumManifolds();
+    for (int k = 0; k < manifolds; ++k) {
+      if (m_dispatcher1->getManifoldByIndexInternal(k)->getNumContacts() > 0) return false;
+    }
+    return true;
+  }
+
   bool linear_only_;
+  bool skip_solve_ = false;
 };
 
 // the sequential-impulse solver, skipping islands it would leave as they are

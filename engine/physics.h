@@ -13,7 +13,8 @@
 //  - applying gravity and damping and clearing forces add or scale by zero; saving kinematic
 //    state, updating activation and synchronizing motion states find nothing to do;
 //  - an island without a contact manifold or constraint needs no solver pass (its solver bodies
-//    would be written back unchanged). Islands are solved one at a time, as they are independent.
+//    would be written back unchanged). Islands are solved one at a time, as they are independent;
+//    a step in which no manifold holds a contact point builds no islands at all.
 // A body with a CCD motion threshold, a motion state, a kinematic flag or the right to sleep
 // sends the world back to Bullet's general passes.
 //

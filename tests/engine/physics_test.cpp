@@ -124,6 +124,16 @@ TEST(Physics, ContactsAndWallsEndWhereBulletsStockWorldDoes) {
   EXPECT_GT(touching, 250) << "the crowd should be in contact on most steps";
 }
 
+TEST(Physics, StepsWithAndWithoutContactsEndWhereBulletsStockWorldDoes) {
+  // a thinner crowd: some steps have a contact point (the islands and the solver run), others
+  // only pairs within the broadphase margin (they are skipped)
+  Crowd tuned(true, 60, 20.0, 3.0), stock(false, 60, 20.0, 3.0);
+  int touching = 0;
+  ExpectSamePositions(tuned, stock, 400, touching);
+  EXPECT_GT(touching, 20) << "some steps should have a contact";
+  EXPECT_LT(touching, 380) << "some steps should have none";
+}
+
 TEST(Physics, BodiesThatMayRotateTakeTheStockPasses) {
   // one body with an angular factor: the world steps Bullet's own passes for every body, so a
   // spinning body keeps its spin as in the stock world
