@@ -4,7 +4,6 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <type_traits>
 
@@ -114,7 +113,7 @@ void CommGraph::Update(std::span<const Vec3> positions, std::span<const uint8_t>
                        std::vector<std::pair<uint32_t, uint32_t>>* links, WorkerPool* pool,
                        bool closest) {
   // the per-point passes below write only their own slots: on the pool's threads when given
-  auto each = [pool](size_t count, const std::function<void(size_t, size_t)>& range) {
+  auto each = [pool](size_t count, auto&& range) {
     if (pool == nullptr || count < kMinParallelCheap) {
       range(0, count);
     } else {

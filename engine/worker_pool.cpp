@@ -26,7 +26,7 @@ struct WorkerPool::Shared {
   bool stop = false;
   unsigned chunks = 0;  ///< one per thread; set before the workers start, then only read
   size_t n = 0;
-  const std::function<void(unsigned, size_t, size_t)>* body = nullptr;
+  const FunctionRef<void(unsigned, size_t, size_t)>* body = nullptr;
   std::vector<std::exception_ptr> errors;  ///< per chunk
   std::vector<std::thread> workers;
 
@@ -90,16 +90,16 @@ WorkerPool::~WorkerPool() {
   for (std::thread& t : shared_->workers) t.join();
 }
 
-void WorkerPool::For(size_t n, const std::function<void(size_t)>& body, size_t min_parallel) {
+void WorkerPool::For(size_t n, FunctionRef<void(size_t)> body, size_t min_parallel) {
   ForRanges(
       n,
-      [&body](unsigned, size_t begin, size_t end) {
+      [body](unsigned, size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) body(i);
       },
       min_parallel);
 }
 
-unsigned WorkerPool::ForRanges(size_t n, const std::function<void(unsigned, size_t, size_t)>& body,
+unsigned WorkerPool::ForRanges(size_t n, FunctionRef<void(unsigned, size_t, size_t)> body,
                                size_t min_parallel) {
   if (!shared_ || n < min_parallel) {
     body(0, 0, n);

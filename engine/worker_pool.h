@@ -5,10 +5,34 @@
 #pragma once
 
 #include <cstddef>
-#include <functional>
 #include <memory>
+#include <type_traits>
+#include <utility>
 
 namespace swarm3d::engine {
+
+/// A non-owning reference to a callable: two pointers, no allocation, whatever the callable
+/// captures (a std::function would allocate for a lambda of more than two captured words, on
+/// every call of a tick's stages). The callable must outlive every call through the reference;
+/// WorkerPool's calls return before their argument's full expression ends.
+template <typename Signature>
+class FunctionRef;
+template <typename R, typename... Args>
+class FunctionRef<R(Args...)> {
+ public:
+  template <typename F, typename = std::enable_if_t<!std::is_same_v<std::decay_t<F>, FunctionRef> &&
+                                                    std::is_invocable_r_v<R, F&, Args...>>>
+  FunctionRef(F&& f)  // NOLINT: implicit, as a std::function parameter takes a lambda
+      : object_(const_cast<void*>(static_cast<const void*>(std::addressof(f)))),
+        call_([](void* object, Args... args) -> R {
+          return (*static_cast<std::remove_reference_t<F>*>(object))(std::forward<Args>(args)...);
+        }) {}
+  R operator()(Args... args) const { return call_(object_, std::forward<Args>(args)...); }
+
+ private:
+  void* object_;
+  R (*call_)(void*, Args...);
+};
 
 /// The fewest iterations of a cheap loop (tens to hundreds of ns an index, the World's
 /// per-vehicle stages) worth splitting: below it a second thread's wake-up costs more than it
@@ -27,16 +51,17 @@ class WorkerPool {
   unsigned threads() const { return threads_; }
 
   /// Calls body(i) for every i in [0, n), one contiguous chunk per thread (claimed by whichever
-  /// thread is free first, the calling one included); returns when all are done. Loops shorter than min_parallel run on the
-  /// calling thread. If bodies throw, rethrows the exception of the lowest chunk that threw.
-  void For(size_t n, const std::function<void(size_t)>& body, size_t min_parallel = 32);
+  /// thread is free first, the calling one included); returns when all are done. Loops shorter than
+  /// min_parallel run on the calling thread. If bodies throw, rethrows the exception of the lowest
+  /// chunk that threw.
+  void For(size_t n, FunctionRef<void(size_t)> body, size_t min_parallel = 32);
 
   /// Splits [0, n) into contiguous ranges in index order, one per thread (a single range, chunk
   /// 0, for loops shorter than min_parallel), and calls body(chunk, begin, end) for each in
   /// parallel; chunk < threads(). What a stage uses that appends to per-chunk buffers and joins
   /// them in chunk order, so the result is the one-thread result for any thread count.
   /// Returns the number of ranges (chunks 0 … that − 1).
-  unsigned ForRanges(size_t n, const std::function<void(unsigned, size_t, size_t)>& body,
+  unsigned ForRanges(size_t n, FunctionRef<void(unsigned, size_t, size_t)> body,
                      size_t min_parallel = 32);
 
  private:

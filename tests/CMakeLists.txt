@@ -57,6 +57,7 @@ swarm3d_add_test(engine_proximity_sensor_test SOURCES engine/proximity_sensor_te
 swarm3d_add_test(engine_vehicle_test SOURCES engine/vehicle_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_targets_test SOURCES engine/targets_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_world_test SOURCES engine/world_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_world_alloc_test SOURCES engine/world_alloc_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_worker_pool_test SOURCES engine/worker_pool_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_bullet_abi_test SOURCES engine/bullet_abi_test.cpp LIBS swarm3d::bullet)
 swarm3d_add_test(engine_physics_test SOURCES engine/physics_test.cpp
