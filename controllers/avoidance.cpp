@@ -421,19 +421,31 @@ double Avoidance::LeastViolation(const Vec3& heading, size_t first, size_t last,
 Command Avoidance::Filter(const Observation& o, const Command& desired,
                           const Vec3* intended_m_s, double goal_distance_m) const {
   if (!config_.enabled || (o.proximity.empty() && o.walls.empty())) return desired;
+  return Filter(o, engine::Centreline(o.self.pose), desired, intended_m_s, goal_distance_m);
+}
+
+Command Avoidance::Filter(const Observation& o, const Vec3& heading, const Command& desired,
+                          const Vec3* intended_m_s, double goal_distance_m) const {
+  if (!config_.enabled || (o.proximity.empty() && o.walls.empty())) return desired;
   const engine::Pose& pose = o.self.pose;
-  const Vec3 heading = engine::Centreline(pose);
   const Vec3 velocity = heading * o.self.speed_m_s;
 
   // the velocity the wanted command aims at: the heading it turns to at the speed it heads for
   // (the next tick's velocity alone, a turn and an acceleration limit away from the aim, would
   // shrink under every projection and never get there)
+  // (the heading desired turns to, worked out once, when it is needed)
+  Vec3 turned_desired;
+  bool turned_known = false;
+  auto desired_turned = [&] {
+    if (!turned_known) turned_desired = TurnedHeading(pose, desired, dt_s_);
+    turned_known = true;
+    return turned_desired;
+  };
   Vec3 aim;
   if (intended_m_s != nullptr) {
     aim = *intended_m_s;
   } else {
-    aim = TurnedHeading(pose, desired, dt_s_) *
-          Clamp(desired.speed_m_s, profile_.v_min_m_s, profile_.v_max_m_s);
+    aim = desired_turned() * Clamp(desired.speed_m_s, profile_.v_min_m_s, profile_.v_max_m_s);
   }
   const Vec3 preferred = RightOfWay(o, aim, velocity, goal_distance_m);
 
@@ -448,9 +460,8 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
     // below: the wanted command ignores it, and two vehicles side by side, each heading a
     // little toward the other, stood still for the round's timeout.)
     Command command = desired;
-    command.speed_m_s = SpeedAlong(TurnedHeading(pose, desired, dt_s_), o.self.speed_m_s,
-                                   desired.speed_m_s, hard);
-    HoldHeadingIfTurnBreaksHard(o, hard, command);
+    command.speed_m_s = SpeedAlong(desired_turned(), o.self.speed_m_s, desired.speed_m_s, hard);
+    HoldHeadingIfTurnBreaksHard(o, heading, desired_turned(), hard, command);
     return command;
   }
   // a vehicle that cannot stop, wanting to turn back through another's side, would fly on beside
@@ -476,7 +487,7 @@ Command Avoidance::Filter(const Observation& o, const Command& desired,
   const Vec3 turned_heading = TurnedHeading(pose, command, dt_s_);
   command.speed_m_s =
       SpeedAlong(turned_heading, o.self.speed_m_s, Dot(safe, turned_heading), hard);
-  HoldHeadingIfTurnBreaksHard(o, hard, command);
+  HoldHeadingIfTurnBreaksHard(o, heading, turned_heading, hard, command);
   return command;
 }
 
@@ -491,7 +502,8 @@ double Avoidance::HardViolation(const Vec3& heading, double speed_now_m_s, size_
   return worst;
 }
 
-void Avoidance::HoldHeadingIfTurnBreaksHard(const Observation& o, size_t hard,
+void Avoidance::HoldHeadingIfTurnBreaksHard(const Observation& o, const Vec3& heading,
+                                            const Vec3& turned, size_t hard,
                                             Command& command) const {
   // a turn the speed cannot follow is not taken: a turn toward a wall (or a vehicle within the
   // keep-out distance) sweeps the heading's part toward it up faster than braking takes the
@@ -503,11 +515,9 @@ void Avoidance::HoldHeadingIfTurnBreaksHard(const Observation& o, size_t hard,
   // broke the parting plane a little more, stood there for a round's timeout
   if (profile_.v_min_m_s > 0.0 || hard == 0) return;
   if (o.self.speed_m_s < kOncomingFloor * profile_.v_max_m_s) return;
-  const engine::Pose& pose = o.self.pose;
   if (command.pitch_rate_rad_s == 0.0 && command.yaw_rate_rad_s == 0.0) return;
-  const double broken = HardViolation(TurnedHeading(pose, command, dt_s_), o.self.speed_m_s, hard);
+  const double broken = HardViolation(turned, o.self.speed_m_s, hard);
   if (broken <= 0.0) return;
-  const Vec3 heading = engine::Centreline(pose);
   if (HardViolation(heading, o.self.speed_m_s, hard) >= broken) return;
   command.pitch_rate_rad_s = 0.0;
   command.yaw_rate_rad_s = 0.0;

@@ -41,6 +41,11 @@ class Avoidance {
   engine::Command Filter(const Observation& observation, const engine::Command& desired,
                          const engine::Vec3* intended_m_s = nullptr,
                          double goal_distance_m = std::numeric_limits<double>::infinity()) const;
+  /// Filter, given heading = engine::Centreline(observation.self.pose), which the caller has
+  /// already worked out (Guidance::Fly: its sines and cosines were a fifth of a run's time).
+  engine::Command Filter(const Observation& observation, const engine::Vec3& heading,
+                         const engine::Command& desired, const engine::Vec3* intended_m_s,
+                         double goal_distance_m) const;
 
   /// Centre-to-centre distance kept from another vehicle of the same size: 2·radius + margin, m.
   double SafetyDistance() const { return 2.0 * profile_.radius_m + config_.separation_margin_m; }
@@ -82,9 +87,11 @@ class Avoidance {
   /// How far the best speed this tick reaches along heading breaks the worst of the first `hard`
   /// planes, m/s (0 when it keeps them all).
   double HardViolation(const engine::Vec3& heading, double speed_now_m_s, size_t hard) const;
-  /// Zeroes command's turn, braking along the present heading, when the turned heading breaks
-  /// the hard planes and the present one breaks them less.
-  void HoldHeadingIfTurnBreaksHard(const Observation& observation, size_t hard,
+  /// Zeroes command's turn, braking along the present heading, when the turned heading (the
+  /// heading after a tick of command's rates) breaks the hard planes and the present one breaks
+  /// them less.
+  void HoldHeadingIfTurnBreaksHard(const Observation& observation, const engine::Vec3& heading,
+                                   const engine::Vec3& turned, size_t hard,
                                    engine::Command& command) const;
   /// The speed in [lo, hi] along heading that breaks the worst of planes [first, last) least
   /// (of equal ones, the nearest wanted_m_s).

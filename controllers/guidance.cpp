@@ -59,7 +59,8 @@ Command Guidance::Fly(const Observation& o, const Vec3& goal_in_m, bool& arrived
     }
   }
   Vec3 intended_m_s;
-  const Command wanted = Steer(o.self, goal_m, dt_s_, arrived, &intended_m_s);
+  const Vec3 heading = engine::Centreline(o.self.pose);
+  const Command wanted = Steer(o.self, heading, goal_m, dt_s_, arrived, &intended_m_s);
   if (!avoidance_.enabled()) return wanted;
   // a goal another vehicle sits on (within the safety distance of it) cannot be reached: it
   // counts as reached from a safety distance beyond that vehicle
@@ -79,11 +80,16 @@ Command Guidance::Fly(const Observation& o, const Vec3& goal_in_m, bool& arrived
   const double aim_m_s = Norm(intended_m_s);
   const double approach_m_s = distance_m / avoidance_.time_horizon_s();
   if (aim_m_s > approach_m_s && aim_m_s > 0.0) intended_m_s *= approach_m_s / aim_m_s;
-  return avoidance_.Filter(o, wanted, &intended_m_s, distance_m);
+  return avoidance_.Filter(o, heading, wanted, &intended_m_s, distance_m);
 }
 
 Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, double dt_s,
                         bool& arrived, Vec3* intended_velocity_m_s) const {
+  return Steer(self, engine::Centreline(self.pose), goal_m, dt_s, arrived, intended_velocity_m_s);
+}
+
+Command Guidance::Steer(const engine::VehicleState& self, const Vec3& heading, const Vec3& goal_m,
+                        double dt_s, bool& arrived, Vec3* intended_velocity_m_s) const {
   const engine::VehicleProfile& pf = profile_;
   const engine::Pose& pose = self.pose;
   const Vec3 to_goal = goal_m - pose.position_m;
@@ -91,7 +97,6 @@ Command Guidance::Steer(const engine::VehicleState& self, const Vec3& goal_m, do
   const double horizontal_m = std::hypot(to_goal.x, to_goal.y);
   const bool bearing_defined = horizontal_m > kVerticalEpsilon * std::max(distance_m, 1.0);
   const bool can_hover = pf.v_min_m_s <= 0.0;
-  const Vec3 heading = engine::Centreline(pose);
   arrived = distance_m <= arrival_radius_m_;
   const double cruise_m_s = params_.cruise_speed_m_s > 0.0
                                 ? std::clamp(params_.cruise_speed_m_s, pf.v_min_m_s, pf.v_max_m_s)

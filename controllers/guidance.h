@@ -49,6 +49,11 @@ class Guidance {
   engine::Command Steer(const engine::VehicleState& self, const engine::Vec3& goal_m,
                         double dt_s, bool& arrived,
                         engine::Vec3* intended_velocity_m_s = nullptr) const;
+  /// Steer, given heading = engine::Centreline(self.pose): Fly works it out once for Steer and
+  /// the avoidance filter.
+  engine::Command Steer(const engine::VehicleState& self, const engine::Vec3& heading,
+                        const engine::Vec3& goal_m, double dt_s, bool& arrived,
+                        engine::Vec3* intended_velocity_m_s) const;
 
   const GuidanceParams& params() const { return params_; }
   const engine::VehicleProfile& profile() const { return profile_; }
