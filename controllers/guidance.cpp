@@ -1,6 +1,7 @@
 #include "controllers/guidance.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -59,7 +60,15 @@ Command Guidance::Fly(const Observation& o, const Vec3& goal_in_m, bool& arrived
     }
   }
   Vec3 intended_m_s;
-  const Vec3 heading = engine::Centreline(o.self.pose);
+  const uint64_t yaw_bits = std::bit_cast<uint64_t>(o.self.pose.yaw_rad);
+  const uint64_t pitch_bits = std::bit_cast<uint64_t>(o.self.pose.pitch_rad);
+  if (!heading_known_ || yaw_bits != heading_yaw_bits_ || pitch_bits != heading_pitch_bits_) {
+    heading_ = engine::Centreline(o.self.pose);
+    heading_yaw_bits_ = yaw_bits;
+    heading_pitch_bits_ = pitch_bits;
+    heading_known_ = true;
+  }
+  const Vec3 heading = heading_;
   const Command wanted = Steer(o.self, heading, goal_m, dt_s_, arrived, &intended_m_s);
   if (!avoidance_.enabled()) return wanted;
   // a goal another vehicle sits on (within the safety distance of it) cannot be reached: it

@@ -3,6 +3,8 @@
 // and, last, passes the command through collision avoidance (controllers/avoidance.h).
 #pragma once
 
+#include <cstdint>
+
 #include "controllers/agent.h"
 #include "controllers/avoidance.h"
 #include "engine/proximity.h"
@@ -76,6 +78,12 @@ class Guidance {
   double dt_s_ = 0.01;
   double loiter_radius_m_ = 0.0;
   double arrival_radius_m_ = GuidanceParams{}.arrival_tolerance_m;
+  // Fly's heading (engine::Centreline of the pose) for the angles it last saw, by bit pattern:
+  // a vehicle holding its heading needs no sines and cosines (each agent owns its guidance)
+  mutable uint64_t heading_yaw_bits_ = 0;
+  mutable uint64_t heading_pitch_bits_ = 0;
+  mutable bool heading_known_ = false;
+  mutable engine::Vec3 heading_;
 };
 
 }  // namespace swarm3d::controllers

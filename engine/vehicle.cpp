@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -201,7 +202,10 @@ Vehicle::Vehicle(const VehicleProfile& profile, btCollisionShape* shape, const P
   info.m_startWorldTransform.setOrigin(btVector3(static_cast<btScalar>(pose.position_m.x),
                                                  static_cast<btScalar>(pose.position_m.y),
                                                  static_cast<btScalar>(pose.position_m.z)));
-  info.m_startWorldTransform.setRotation(HeadingOf(pose.yaw_rad, pose.pitch_rad).rotation);
+  oriented_yaw_bits_ = ~std::bit_cast<uint64_t>(pose.yaw_rad);  // differs: Orient computes
+  Orient(pose.yaw_rad, pose.pitch_rad);
+  info.m_startWorldTransform.setRotation(
+      btQuaternion(rotation_[0], rotation_[1], rotation_[2], rotation_[3]));
   body_ = std::make_unique<btRigidBody>(info);
   body_->setAngularFactor(0);
   // the heading is set, never integrated: no angular velocity, so no gyroscopic term to compute
@@ -227,11 +231,26 @@ void Vehicle::Actuate(const Command& cmd, double dt_s, VehicleState& state) {
   applied_speed_m_s_ = applied.speed_m_s;
   AdvanceHeading(*profile_, applied, dt_s, state.pose);
   // orient the body and, eq. 1: ξ' = v·c along the new centreline
-  const Heading h = HeadingOf(state.pose.yaw_rad, state.pose.pitch_rad);
-  body_->getWorldTransform().setRotation(h.rotation);
-  const Vec3 v = h.centreline * applied.speed_m_s;
+  Orient(state.pose.yaw_rad, state.pose.pitch_rad);
+  body_->getWorldTransform().setRotation(
+      btQuaternion(rotation_[0], rotation_[1], rotation_[2], rotation_[3]));
+  const Vec3 v = centreline_ * applied.speed_m_s;
   body_->setLinearVelocity(
       btVector3(static_cast<btScalar>(v.x), static_cast<btScalar>(v.y), static_cast<btScalar>(v.z)));
+}
+
+void Vehicle::Orient(double yaw_rad, double pitch_rad) {
+  const uint64_t yaw_bits = std::bit_cast<uint64_t>(yaw_rad);
+  const uint64_t pitch_bits = std::bit_cast<uint64_t>(pitch_rad);
+  if (yaw_bits == oriented_yaw_bits_ && pitch_bits == oriented_pitch_bits_) return;
+  const Heading h = HeadingOf(yaw_rad, pitch_rad);
+  rotation_[0] = h.rotation.x();
+  rotation_[1] = h.rotation.y();
+  rotation_[2] = h.rotation.z();
+  rotation_[3] = h.rotation.w();
+  centreline_ = h.centreline;
+  oriented_yaw_bits_ = yaw_bits;
+  oriented_pitch_bits_ = pitch_bits;
 }
 
 void Vehicle::Halt() {

@@ -3,6 +3,7 @@
 // the pose after a physics step. Also the initial placement of a fleet.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -56,9 +57,18 @@ class Vehicle {
   void ReadBack(double dt_s, VehicleState& state) const;
 
  private:
+  // the body's orientation and centreline for the heading angles last actuated (bit patterns),
+  // reused while the angles stay the same: a hovering or straight-flying vehicle needs no
+  // sines and cosines
+  void Orient(double yaw_rad, double pitch_rad);
+
   const VehicleProfile* profile_;
   std::unique_ptr<btRigidBody> body_;
   double applied_speed_m_s_;
+  uint64_t oriented_yaw_bits_ = 0;
+  uint64_t oriented_pitch_bits_ = 0;
+  float rotation_[4] = {0, 0, 0, 1};
+  Vec3 centreline_;
 };
 
 }  // namespace swarm3d::engine
