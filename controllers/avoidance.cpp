@@ -1,6 +1,7 @@
 #include "controllers/avoidance.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -83,11 +84,17 @@ Vec3 TiltOffBounds(const Vec3& direction, const Vec3& safe, const std::vector<Or
   return on_bound ? engine::Normalized(tilted) : direction;
 }
 
-// the heading after one tick of command's pitch and yaw rates
-Vec3 TurnedHeading(const engine::Pose& pose, const Command& command, double dt_s) {
+// the heading after one tick of command's pitch and yaw rates; `heading` (the pose's own) when
+// the angles come out the same, bit for bit (no turn: no sines and cosines)
+Vec3 TurnedHeading(const engine::Pose& pose, const Vec3& heading, const Command& command,
+                   double dt_s) {
   engine::Pose turned = pose;
   turned.yaw_rad += command.yaw_rate_rad_s * dt_s;
   turned.pitch_rad += command.pitch_rate_rad_s * dt_s;
+  if (std::bit_cast<uint64_t>(turned.yaw_rad) == std::bit_cast<uint64_t>(pose.yaw_rad) &&
+      std::bit_cast<uint64_t>(turned.pitch_rad) == std::bit_cast<uint64_t>(pose.pitch_rad)) {
+    return heading;
+  }
   return engine::Centreline(turned);
 }
 
@@ -437,7 +444,7 @@ Command Avoidance::Filter(const Observation& o, const Vec3& heading, const Comma
   Vec3 turned_desired;
   bool turned_known = false;
   auto desired_turned = [&] {
-    if (!turned_known) turned_desired = TurnedHeading(pose, desired, dt_s_);
+    if (!turned_known) turned_desired = TurnedHeading(pose, heading, desired, dt_s_);
     turned_known = true;
     return turned_desired;
   };
@@ -484,7 +491,7 @@ Command Avoidance::Filter(const Observation& o, const Vec3& heading, const Comma
     const Vec3 direction = FlyableDirection(pose, safe, o.self.speed_m_s, hard);
     TurnToward(pose, TiltOffBounds(direction, safe, planes_, hard), command);
   }
-  const Vec3 turned_heading = TurnedHeading(pose, command, dt_s_);
+  const Vec3 turned_heading = TurnedHeading(pose, heading, command, dt_s_);
   command.speed_m_s =
       SpeedAlong(turned_heading, o.self.speed_m_s, Dot(safe, turned_heading), hard);
   HoldHeadingIfTurnBreaksHard(o, heading, turned_heading, hard, command);
