@@ -101,7 +101,7 @@ void WorkerPool::For(size_t n, FunctionRef<void(size_t)> body, size_t min_parall
 
 unsigned WorkerPool::ForRanges(size_t n, FunctionRef<void(unsigned, size_t, size_t)> body,
                                size_t min_parallel) {
-  if (!shared_ || n < min_parallel) {
+  if (!shared_ || !parallel_ || n < min_parallel) {
     body(0, 0, n);
     return 1;
   }
@@ -123,6 +123,36 @@ unsigned WorkerPool::ForRanges(size_t n, FunctionRef<void(unsigned, size_t, size
     if (e) std::rethrow_exception(e);
   }
   return threads_;
+}
+
+namespace {
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void ParallelChooser::Begin() {
+  if (pool_->threads() <= 1) return;
+  if (call_ == kEpoch) call_ = 0;
+  if (call_ == 0) serial_s_ = parallel_s_ = 0.0;
+  // the probes: blocks of kProbeBlock calls, one thread and the pool in turn (so both see the
+  // same phases of the work: round starts, rebuilds), kProbe calls each; then the faster, with a
+  // margin for the pool (its cores are the machine's to share: frames, other jobs)
+  if (call_ < 2 * kProbe) {
+    parallel_now_ = (call_ / kProbeBlock) % 2 == 1;
+  } else {
+    if (call_ == 2 * kProbe) choice_ = parallel_s_ < 0.9 * serial_s_;
+    parallel_now_ = choice_;
+  }
+  pool_->set_parallel(parallel_now_);
+  began_s_ = WallSeconds();
+}
+
+void ParallelChooser::End() {
+  if (pool_->threads() <= 1) return;
+  const double took_s = WallSeconds() - began_s_;
+  if (call_ < 2 * kProbe) (parallel_now_ ? parallel_s_ : serial_s_) += took_s;
+  ++call_;
 }
 
 }  // namespace swarm3d::engine

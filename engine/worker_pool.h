@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -50,6 +51,11 @@ class WorkerPool {
   /// Threads that run a For, the calling one included.
   unsigned threads() const { return threads_; }
 
+  /// false: every For and ForRanges runs on the calling thread (as one chunk) until set true
+  /// again; the workers sleep. What a loop computes never depends on it (see ParallelChooser).
+  void set_parallel(bool parallel) { parallel_ = parallel; }
+  bool parallel() const { return parallel_ && threads_ > 1; }
+
   /// Calls body(i) for every i in [0, n), one contiguous chunk per thread (claimed by whichever
   /// thread is free first, the calling one included); returns when all are done. Loops shorter than
   /// min_parallel run on the calling thread. If bodies throw, rethrows the exception of the lowest
@@ -67,7 +73,39 @@ class WorkerPool {
  private:
   struct Shared;
   unsigned threads_;
+  bool parallel_ = true;
   std::unique_ptr<Shared> shared_;
+};
+
+/// Whether a repeated piece of work (the World's tick) runs faster with the pool's workers or on
+/// the calling thread alone, from its measured wall time: at the start of every epoch it runs a
+/// few calls each way, in turns, and keeps the faster until the next. On two cores that share no
+/// cache, a small swarm's tick was 40 % slower on two threads than on one (its agents' state
+/// crossed between the cores every tick for a few microseconds of work each), while a large one's
+/// is faster. The choice decides only which thread runs which chunk, never what is computed, so the
+/// results are the same bits either way; only the speed depends on the machine's timing.
+class ParallelChooser {
+ public:
+  /// Calls in an epoch; calls timed each way at its start, in blocks of kProbeBlock.
+  static constexpr uint32_t kEpoch = 4000;
+  static constexpr uint32_t kProbe = 40;
+  static constexpr uint32_t kProbeBlock = 8;
+
+  explicit ParallelChooser(WorkerPool& pool) : pool_(&pool) {}
+  /// Before the work: sets the pool parallel or not for it.
+  void Begin();
+  /// After the work: counts its wall time toward the probe it belonged to.
+  void End();
+  /// Whether the pool was parallel for the last call.
+  bool parallel() const { return parallel_now_; }
+
+ private:
+  WorkerPool* pool_;
+  uint32_t call_ = 0;  // within the epoch
+  bool parallel_now_ = false;
+  bool choice_ = false;  // after the probes: parallel or not
+  double began_s_ = 0.0;
+  double serial_s_ = 0.0, parallel_s_ = 0.0;  // the probes' total wall times
 };
 
 }  // namespace swarm3d::engine

@@ -142,8 +142,10 @@ struct World::Impl {
   Rng failures_rng;
   uint32_t random_failures = 0;
 
-  // the threads the per-vehicle stages run on (agents decide independently of each other)
+  // the threads the per-vehicle stages run on (agents decide independently of each other), and
+  // whether a tick runs faster on them or on this thread alone (measured, never changing a bit)
   WorkerPool workers;
+  ParallelChooser chooser{workers};
 };
 
 World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned threads)
@@ -553,6 +555,7 @@ void World::Tick(std::span<Agent* const> agents) {
   Impl& w = *impl_;
   const uint64_t round = w.clock.round();
   const double end_time_s = static_cast<double>(w.clock.tick() + 1) * w.config.dt_s;
+  w.chooser.Begin();
   w.ApplyFailures();
   w.Sense();
   w.SenseProximity();
@@ -565,6 +568,7 @@ void World::Tick(std::span<Agent* const> agents) {
   w.DetectContacts();
   w.MoveTargets(end_time_s);
   w.Record();
+  w.chooser.End();
 }
 
 const Snapshot& World::snapshot() const { return impl_->snapshot; }

@@ -109,5 +109,56 @@ TEST(WorkerPool, TheLowestChunksExceptionReachesTheCaller) {
   EXPECT_EQ(count.load(), 100);
 }
 
+TEST(WorkerPool, NotParallelRunsEveryLoopOnTheCallingThread) {
+  WorkerPool pool(2);
+  pool.set_parallel(false);
+  EXPECT_FALSE(pool.parallel());
+  const auto caller = std::this_thread::get_id();
+  std::atomic<int> elsewhere{0};
+  pool.For(
+      10000, [&](size_t) { elsewhere += std::this_thread::get_id() != caller ? 1 : 0; }, 1);
+  EXPECT_EQ(elsewhere.load(), 0);
+  EXPECT_EQ(pool.ForRanges(
+                10000, [](unsigned, size_t, size_t) {}, 1),
+            1u);
+  pool.set_parallel(true);
+  EXPECT_TRUE(pool.parallel());
+  EXPECT_EQ(pool.ForRanges(
+                10000, [](unsigned, size_t, size_t) {}, 1),
+            2u);
+}
+
+TEST(ParallelChooser, ProbesBothWaysInTurnsThenKeepsOneChoiceForTheEpoch) {
+  WorkerPool pool(2);
+  ParallelChooser chooser(pool);
+  const uint32_t probes = 2 * ParallelChooser::kProbe;
+  for (int epoch = 0; epoch < 2; ++epoch) {
+    bool kept = false;
+    for (uint32_t call = 0; call < ParallelChooser::kEpoch; ++call) {
+      chooser.Begin();
+      EXPECT_EQ(pool.parallel(), chooser.parallel());
+      if (call < probes) {
+        EXPECT_EQ(chooser.parallel(), (call / ParallelChooser::kProbeBlock) % 2 == 1) << call;
+      } else if (call == probes) {
+        kept = chooser.parallel();
+      } else {
+        ASSERT_EQ(chooser.parallel(), kept) << "call " << call << " of epoch " << epoch;
+      }
+      pool.For(64, [](size_t) {});
+      chooser.End();
+    }
+  }
+}
+
+TEST(ParallelChooser, OneThreadIsNeverParallel) {
+  WorkerPool pool(1);
+  ParallelChooser chooser(pool);
+  for (int call = 0; call < 200; ++call) {
+    chooser.Begin();
+    EXPECT_FALSE(pool.parallel());
+    chooser.End();
+  }
+}
+
 }  // namespace
 }  // namespace swarm3d::engine
