@@ -7,7 +7,8 @@
 //   tick_ms    a full World::Tick on 1 thread (sensing, proximity, comm graph, agents, actuation,
 //              the Bullet step, read-back, targets, contacts), every tick a round start
 //   ratio      tick_ms / bullet_ms (issue target ≤ 1.3 at 10 000), then tick_ms / stock_ms
-//   tick2_ms   the same tick on 2 threads, wall time
+//   tick2_ms   the same tick on 2 threads, wall time (after the World's probes: it runs the tick
+//              on one thread when that measured faster, engine::ParallelChooser)
 //   talk_ms    the 1-thread tick with every agent broadcasting every round; talk/tick ratio
 //              (issue target ≤ 1.5 at 100 000)
 //   rt_1t rt_2t  real-time factor at dt = 0.01 s: simulated over wall seconds, 1 and 2 threads
@@ -34,6 +35,7 @@
 #include "engine/physics.h"
 #include "engine/region.h"
 #include "engine/vehicle.h"
+#include "engine/worker_pool.h"
 #include "engine/world.h"
 #include "scenarios/loader.h"
 #include "scenarios/runner.h"
@@ -244,7 +246,10 @@ double TwoThreads(uint32_t n) {
   std::vector<CircleAgent> agents(n);
   std::vector<engine::Agent*> ptrs;
   for (auto& a : agents) ptrs.push_back(&a);
-  for (int k = 0; k < 2 * kWarmUpTicks; ++k) world.Tick(ptrs);
+  // past the World's probes of one thread against two (engine::ParallelChooser): the timed
+  // ticks run as it chose
+  const int warm_up = std::max<int>(2 * kWarmUpTicks, 2 * engine::ParallelChooser::kProbe);
+  for (int k = 0; k < warm_up; ++k) world.Tick(ptrs);
   std::vector<double> ms;
   for (int k = 0; k < TimedTicks(n); ++k) {
     const double w0 = WallMs();
