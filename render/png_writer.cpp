@@ -48,10 +48,23 @@ libdeflate_compressor* Compressor(int level) {
 
 }  // namespace
 
-std::vector<uint8_t> EncodePng(const Image& image, const PngOptions& options) {
+namespace {
+
+// the scratch one thread's frames are encoded in: the filtered scanlines and the zlib stream,
+// each ~2.8 MB at 1280×720. Kept from frame to frame, they are neither zeroed nor faulted in
+// again (fresh ones cost a memset and the page faults of ~6 MB a frame: a tenth of a frames run)
+struct EncodeScratch {
+  std::vector<uint8_t> raw;
+  std::vector<uint8_t> zlib;
+};
+
+// encodes image into png (replacing its contents), with this thread's scratch
+void EncodePngInto(const Image& image, const PngOptions& options, std::vector<uint8_t>& png) {
+  thread_local EncodeScratch scratch;
   const size_t row_bytes = static_cast<size_t>(image.width) * 3;
   // each scanline behind its filter byte (PNG filter type 0 none, 1 sub, 2 up)
-  std::vector<uint8_t> raw(static_cast<size_t>(image.height) * (row_bytes + 1));
+  std::vector<uint8_t>& raw = scratch.raw;
+  raw.resize(static_cast<size_t>(image.height) * (row_bytes + 1));
   for (int y = 0; y < image.height; ++y) {
     const uint8_t* row = image.Pixel(0, y);
     uint8_t* out = raw.data() + static_cast<size_t>(y) * (row_bytes + 1);
@@ -69,12 +82,13 @@ std::vector<uint8_t> EncodePng(const Image& image, const PngOptions& options) {
   }
   libdeflate_compressor* compressor = Compressor(options.level);
   if (compressor == nullptr) throw std::runtime_error("png: no libdeflate compressor");
-  std::vector<uint8_t> zlib(libdeflate_zlib_compress_bound(compressor, raw.size()));
+  std::vector<uint8_t>& zlib = scratch.zlib;
+  zlib.resize(libdeflate_zlib_compress_bound(compressor, raw.size()));
   const size_t zlib_size =
       libdeflate_zlib_compress(compressor, raw.data(), raw.size(), zlib.data(), zlib.size());
   if (zlib_size == 0) throw std::runtime_error("png: the frame does not compress into its bound");
 
-  std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  png.assign({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
   png.reserve(png.size() + zlib_size + 64);
   std::vector<uint8_t> header;
   PutU32(header, static_cast<uint32_t>(image.width));
@@ -83,6 +97,13 @@ std::vector<uint8_t> EncodePng(const Image& image, const PngOptions& options) {
   PutChunk(png, "IHDR", header.data(), header.size());
   PutChunk(png, "IDAT", zlib.data(), zlib_size);
   PutChunk(png, "IEND", nullptr, 0);
+}
+
+}  // namespace
+
+std::vector<uint8_t> EncodePng(const Image& image, const PngOptions& options) {
+  std::vector<uint8_t> png;
+  EncodePngInto(image, options, png);
   return png;
 }
 
@@ -91,7 +112,9 @@ void WritePng(const std::string& path, const Image& image, const PngOptions& opt
       image.rgb.size() != static_cast<size_t>(image.width) * image.height * 3) {
     throw std::runtime_error("png: cannot write " + path + ": the image is empty or malformed");
   }
-  const std::vector<uint8_t> png = EncodePng(image, options);
+  // the file's bytes, in a buffer this thread keeps for its next frame
+  thread_local std::vector<uint8_t> png;
+  EncodePngInto(image, options, png);
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (file == nullptr) {
     throw std::runtime_error("png: cannot write " + path + ": " + std::strerror(errno));
