@@ -1,5 +1,5 @@
 // Neighbour search on a uniform grid: UniformGrid (counting-sorted cells over a point set) and
-// CommGraph (every pair within a range, as sorted CSR neighbour lists), both O(N) per build and
+// CommGraph (every pair within a range, as sorted neighbour lists), both O(N) per build and
 // allocation-free once their buffers have grown.
 #pragma once
 
