@@ -68,6 +68,13 @@ class UniformGrid {
 /// The communication graph: i and j are neighbours when both are included and |p_i − p_j| ≤ R.
 class CommGraph {
  public:
+  CommGraph() = default;
+  // Neighbours point into the graph's own buffers: a copy would point into the original's
+  CommGraph(const CommGraph&) = delete;
+  CommGraph& operator=(const CommGraph&) = delete;
+  CommGraph(CommGraph&&) = default;
+  CommGraph& operator=(CommGraph&&) = default;
+
   /// Builds the graph with a uniform grid of cell R (counting sort into CSR), O(N).
   void Build(std::span<const Vec3> positions, std::span<const uint8_t> include, double range_m);
   /// The same graph as Build, from candidate lists (pairs within R + skin_m, built with the

@@ -62,7 +62,9 @@ class LinearMotionWorld final : public btDiscreteDynamicsWorld {
     }
   }
   // a step without a contact point or a constraint leaves every velocity and transform as the
-  // solver found it, so neither the islands nor the solver need to run
+  // solver found it (it would write back v + 0, which only turns a −0 component into +0, and
+  // the next tick's actuation sets every velocity anew), so neither the islands nor the solver
+  // need to run
   void calculateSimulationIslands() override {
     skip_solve_ = linear_only_ && NothingToSolve();
     if (!skip_solve_) btDiscreteDynamicsWorld::calculateSimulationIslands();

@@ -28,7 +28,7 @@ struct ProximitySighting {
 /// read, with the same values: p_j − p_i and v_j − v_i in double precision. The World hands out
 /// the second kind, so a tick does not write and read back ~56 bytes per pair for agents that
 /// never look. Valid while the sensed positions and velocities stay as they were (in the World:
-/// until the physics step of the tick it was sensed in).
+/// until the read-back after the physics step of the tick it was sensed in).
 class ProximityView {
   // where the sightings come from: stored ones, or ids with the sensed positions and velocities
   struct Source {

@@ -97,7 +97,7 @@ double ProximitySensor::SmallestGap(std::span<const Vec3> positions, double radi
   const double reach_m = 2.0 * max_step_m * (1.0 + 1e-9) + 1e-9;
   auto may_beat = [&](uint32_t i, double best2) {
     const double lower = std::sqrt(pairs_.ClosestSquared(i)) * (1.0 - 1e-12) - reach_m;
-    return lower <= 0.0 || lower * lower <= best2;
+    return !(lower > 0.0) || lower * lower <= best2;  // (a NaN bound measures every pair)
   };
   auto closest2 = [&](uint32_t i, bool later_only, double best2) {
     for (uint32_t j : pairs_.Neighbours(i)) {

@@ -22,6 +22,8 @@ class ProximitySensor {
   /// and velocity (m/s), 0 = exact; skin_m: Verlet skin of the neighbour lists.
   ProximitySensor(const Box& region, double range_m, double noise_m, double skin_m, uint64_t seed,
                   uint64_t trial);
+  ProximitySensor(const ProximitySensor&) = delete;  // its views point into its own buffers
+  ProximitySensor& operator=(const ProximitySensor&) = delete;
 
   /// Senses for every vehicle i with sensing[i] != 0 (others get nothing): every vehicle j ≠ i
   /// within range (in id order) and every wall within range (−x, +x, −y, +y, −z, +z), on the

@@ -117,8 +117,8 @@ Command ClampCommand(const VehicleProfile& profile, double speed_now_m_s, double
 
 void AdvanceHeading(const VehicleProfile& profile, const Command& applied, double dt_s,
                     Pose& pose) {
-  pose.pitch_rad = ClampAbs(pose.pitch_rad + applied.pitch_rate_rad_s * dt_s,
-                            profile.pitch_limit_rad);
+  pose.pitch_rad =
+      ClampAbs(pose.pitch_rad + applied.pitch_rate_rad_s * dt_s, profile.pitch_limit_rad);
   // |r·dt| < π for any sane dt, so one step of wrapping suffices; WrapAngle otherwise
   const double yaw = pose.yaw_rad + applied.yaw_rate_rad_s * dt_s;
   pose.yaw_rad = yaw > kPi ? yaw - 2.0 * kPi : (yaw <= -kPi ? yaw + 2.0 * kPi : yaw);
@@ -133,18 +133,20 @@ std::vector<Pose> PlaceVehicles(const WorldConfig& config) {
 
   if (pc.kind == PlacementConfig::Kind::kList) {
     if (pc.positions_m.size() != n) {
-      throw std::invalid_argument("placement: the list has " + std::to_string(pc.positions_m.size()) +
-                                  " positions for " + std::to_string(n) + " vehicles");
+      throw std::invalid_argument("placement: the list has " +
+                                  std::to_string(pc.positions_m.size()) + " positions for " +
+                                  std::to_string(n) + " vehicles");
     }
     for (uint32_t i = 0; i < n; ++i) poses[i].position_m = pc.positions_m[i];
   } else {
     // the placement box clipped to where a sphere of the vehicle's radius fits in the region
     const double r = config.profile.radius_m;
     const Box& region = config.region;
-    const Box box{{std::max(pc.box.min.x, region.min.x + r), std::max(pc.box.min.y, region.min.y + r),
-                   std::max(pc.box.min.z, region.min.z + r)},
-                  {std::min(pc.box.max.x, region.max.x - r), std::min(pc.box.max.y, region.max.y - r),
-                   std::min(pc.box.max.z, region.max.z - r)}};
+    const Box box{
+        {std::max(pc.box.min.x, region.min.x + r), std::max(pc.box.min.y, region.min.y + r),
+         std::max(pc.box.min.z, region.min.z + r)},
+        {std::min(pc.box.max.x, region.max.x - r), std::min(pc.box.max.y, region.max.y - r),
+         std::min(pc.box.max.z, region.max.z - r)}};
     if (!(box.min.x <= box.max.x && box.min.y <= box.max.y && box.min.z <= box.max.z)) {
       throw std::invalid_argument("placement: the box does not meet the region");
     }
@@ -166,8 +168,8 @@ std::vector<Pose> PlaceVehicles(const WorldConfig& config) {
         if (redraw == kMaxPlacementRedraws) {
           throw std::invalid_argument(
               "placement: cannot keep min_spacing_m = " + std::to_string(pc.min_spacing_m) +
-              (connected ? " within connected_within_m = " +
-                               std::to_string(pc.connected_within_m) + " of another"
+              (connected ? " within connected_within_m = " + std::to_string(pc.connected_within_m) +
+                               " of another"
                          : std::string()) +
               " for vehicle " + std::to_string(i));
         }
@@ -204,8 +206,7 @@ Vehicle::Vehicle(const VehicleProfile& profile, btCollisionShape* shape, const P
                                                  static_cast<btScalar>(pose.position_m.z)));
   oriented_yaw_bits_ = ~std::bit_cast<uint64_t>(pose.yaw_rad);  // differs: Orient computes
   Orient(pose.yaw_rad, pose.pitch_rad);
-  info.m_startWorldTransform.setRotation(
-      btQuaternion(rotation_[0], rotation_[1], rotation_[2], rotation_[3]));
+  info.m_startWorldTransform.setRotation(KeptRotation());
   body_ = std::make_unique<btRigidBody>(info);
   body_->setAngularFactor(0);
   // the heading is set, never integrated: no angular velocity, so no gyroscopic term to compute
@@ -227,16 +228,21 @@ Vehicle::Vehicle(Vehicle&&) noexcept = default;
 Vehicle& Vehicle::operator=(Vehicle&&) noexcept = default;
 
 void Vehicle::Actuate(const Command& cmd, double dt_s, VehicleState& state) {
-  const Command applied = ClampCommand(*profile_, applied_speed_m_s_, state.pose.pitch_rad, cmd, dt_s);
+  const Command applied =
+      ClampCommand(*profile_, applied_speed_m_s_, state.pose.pitch_rad, cmd, dt_s);
   applied_speed_m_s_ = applied.speed_m_s;
   AdvanceHeading(*profile_, applied, dt_s, state.pose);
   // orient the body and, eq. 1: ξ' = v·c along the new centreline
   Orient(state.pose.yaw_rad, state.pose.pitch_rad);
-  body_->getWorldTransform().setRotation(
-      btQuaternion(rotation_[0], rotation_[1], rotation_[2], rotation_[3]));
+  body_->getWorldTransform().setRotation(KeptRotation());
   const Vec3 v = centreline_ * applied.speed_m_s;
-  body_->setLinearVelocity(
-      btVector3(static_cast<btScalar>(v.x), static_cast<btScalar>(v.y), static_cast<btScalar>(v.z)));
+  body_->setLinearVelocity(btVector3(static_cast<btScalar>(v.x), static_cast<btScalar>(v.y),
+                                     static_cast<btScalar>(v.z)));
+}
+
+btQuaternion Vehicle::KeptRotation() const {
+  return {static_cast<btScalar>(rotation_[0]), static_cast<btScalar>(rotation_[1]),
+          static_cast<btScalar>(rotation_[2]), static_cast<btScalar>(rotation_[3])};
 }
 
 void Vehicle::Orient(double yaw_rad, double pitch_rad) {

@@ -11,6 +11,7 @@
 #include "engine/vehicle_profile.h"
 #include "engine/world_config.h"
 
+class btQuaternion;
 class btRigidBody;
 class btCollisionShape;
 
@@ -25,8 +26,7 @@ Command ClampCommand(const VehicleProfile& profile, double speed_now_m_s, double
 
 /// Integrates the heading of pose by an already clamped command: θ += q·dt (kept within the
 /// pitch limit), ψ += r·dt (wrapped into (−π, π]).
-void AdvanceHeading(const VehicleProfile& profile, const Command& applied, double dt_s,
-                    Pose& pose);
+void AdvanceHeading(const VehicleProfile& profile, const Command& applied, double dt_s, Pose& pose);
 
 /// Initial poses of config.vehicle_count vehicles from config.placement, drawn from the
 /// stream (seed, trial, kPlacement, 0). Throws std::invalid_argument when they cannot be placed.
@@ -61,13 +61,14 @@ class Vehicle {
   // reused while the angles stay the same: a hovering or straight-flying vehicle needs no
   // sines and cosines
   void Orient(double yaw_rad, double pitch_rad);
+  btQuaternion KeptRotation() const;
 
   const VehicleProfile* profile_;
   std::unique_ptr<btRigidBody> body_;
   double applied_speed_m_s_;
   uint64_t oriented_yaw_bits_ = 0;
   uint64_t oriented_pitch_bits_ = 0;
-  float rotation_[4] = {0, 0, 0, 1};
+  double rotation_[4] = {0, 0, 0, 1};  // x y z w, Bullet's scalars held exactly
   Vec3 centreline_;
 };
 

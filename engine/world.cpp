@@ -146,6 +146,7 @@ struct World::Impl {
   // whether a tick runs faster on them or on this thread alone (measured, never changing a bit)
   WorkerPool workers;
   ParallelChooser chooser{workers};
+  bool measured_threads = true;
 };
 
 World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned threads)
@@ -548,6 +549,11 @@ World::World(const WorldConfig& config, const RoundRule& rounds, unsigned thread
 
 World::~World() = default;
 
+void World::set_measured_threads(bool measured) {
+  impl_->measured_threads = measured;
+  impl_->workers.set_parallel(true);
+}
+
 void World::Tick(std::span<Agent* const> agents) {
   if (agents.size() != impl_->vehicles.size()) {
     throw std::invalid_argument("World::Tick: one agent per vehicle is needed");
@@ -555,7 +561,7 @@ void World::Tick(std::span<Agent* const> agents) {
   Impl& w = *impl_;
   const uint64_t round = w.clock.round();
   const double end_time_s = static_cast<double>(w.clock.tick() + 1) * w.config.dt_s;
-  w.chooser.Begin();
+  if (w.measured_threads) w.chooser.Begin();
   w.ApplyFailures();
   w.Sense();
   w.SenseProximity();
@@ -568,7 +574,7 @@ void World::Tick(std::span<Agent* const> agents) {
   w.DetectContacts();
   w.MoveTargets(end_time_s);
   w.Record();
-  w.chooser.End();
+  if (w.measured_threads) w.chooser.End();
 }
 
 const Snapshot& World::snapshot() const { return impl_->snapshot; }

@@ -21,6 +21,11 @@ class World {
   /// delivery of messages stay on the calling thread, and results are the same for any count.
   /// Agents that must run on the calling thread (Python's) need threads = 1.
   World(const WorldConfig& config, const RoundRule& rounds, unsigned threads = 1);
+
+  /// true (the default): with threads > 1, each tick runs on them or on the calling thread
+  /// alone, whichever a few timed ticks found faster (engine::ParallelChooser; the results are
+  /// the same either way). false: always on all of them, for tests that must exercise the pool.
+  void set_measured_threads(bool measured);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;

@@ -52,7 +52,7 @@ namespace {
 
 // the scratch one thread's frames are encoded in: the filtered scanlines and the zlib stream,
 // each ~2.8 MB at 1280×720. Kept from frame to frame, they are neither zeroed nor faulted in
-// again (fresh ones cost a memset and the page faults of ~6 MB a frame: a tenth of a frames run)
+// again (fresh ones cost a memset and the page faults of ~6 MB a frame: a tenth of a run with frames)
 struct EncodeScratch {
   std::vector<uint8_t> raw;
   std::vector<uint8_t> zlib;

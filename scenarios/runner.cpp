@@ -175,6 +175,7 @@ struct ScenarioRun::Impl {
         frames(s, o),
         max_ticks(TicksIn(s.stop.max_seconds, s.world.dt_s)),
         last_progress(wall_start) {
+    world.set_measured_threads(o.measured_threads);
     const engine::WorldConfig& config = scenario.world;
     // one agent per vehicle, bound to its vehicle: the override's where it makes one
     for (uint32_t i = 0; i < config.vehicle_count; ++i) {

@@ -39,6 +39,9 @@ struct RunOptions {
   /// Threads the agents' decisions run on (engine::World); the results are the same for any
   /// count. 1 for agents that must stay on the calling thread.
   unsigned threads = 1;
+  /// false: the ticks run on all `threads` even where one thread measures faster (tests that
+  /// must exercise the pool); see engine::World::set_measured_threads.
+  bool measured_threads = true;
   /// When set and it becomes true (a SIGINT or SIGTERM handler), the run stops after the tick
   /// in progress with stop_reason "interrupted" and returns a complete result.
   const std::atomic<bool>* interrupt = nullptr;

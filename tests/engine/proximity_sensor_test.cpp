@@ -77,16 +77,37 @@ TEST(ProximitySensor, SmallestGapEqualsEveryPairMeasuredAfterTheStep) {
     std::vector<Vec3> now = then;
     Rng rng(5);
     for (Vec3& p : now) p += rng.UnitSphere() * rng.Uniform(0.0, max_step_m);
-    // one pair pulled together by the step, from farther apart than the closest pair before
-    const Vec3 mid = (then[20] + then[21]) * 0.5;
-    now[20] = then[20] + (mid - then[20]) * std::min(1.0, max_step_m / Distance(mid, then[20]));
-    now[21] = then[21] + (mid - then[21]) * std::min(1.0, max_step_m / Distance(mid, then[21]));
     WorkerPool pool(1);
     ProximitySensor sensor(kRegion, kRangeM, 0.0, 1.0, 1, 0);
     sensor.Sense(then, std::vector<Vec3>(then.size()), {}, kRadiusM, pool);
     double step_m = 0.0;
     for (size_t i = 0; i < then.size(); ++i) step_m = std::max(step_m, Distance(now[i], then[i]));
     EXPECT_EQ(sensor.SmallestGap(now, kRadiusM, step_m), BruteSmallestGap(then, now));
+  }
+}
+
+TEST(ProximitySensor, APairThatClosesByTwiceTheLongestStepIsStillMeasured) {
+  // still vehicles, and two more apart from them, 1.5 steps farther apart than the closest pair;
+  // each of the two steps toward the other: they end half a step closer than that pair, which
+  // only a bound of twice the step finds (one step would skip them)
+  for (double step_m : {0.01, 0.1, 0.25}) {  // below the closest distance: no pair crosses
+    SCOPED_TRACE(step_m);
+    std::vector<Vec3> then = RandomPoints(200, 17);
+    for (Vec3& p : then) p = p * (2.0 / 3.0);  // in [0, 20]³: the two at x ≈ 26 see only each other
+    const double closest_m = BruteSmallestGap(then, then) + 2.0 * kRadiusM;
+    const double apart_m = closest_m + 1.5 * step_m;
+    ASSERT_LT(apart_m, kRangeM);
+    then.push_back({26.0, 26.0, 26.0});
+    then.push_back({26.0 + apart_m, 26.0, 26.0});
+    std::vector<Vec3> now = then;
+    now[then.size() - 2].x += step_m;
+    now[then.size() - 1].x -= step_m;
+    WorkerPool pool(1);
+    ProximitySensor sensor(kRegion, kRangeM, 0.0, 1.0, 1, 0);
+    sensor.Sense(then, std::vector<Vec3>(then.size()), {}, kRadiusM, pool);
+    const double gap_m = sensor.SmallestGap(now, kRadiusM, step_m);
+    EXPECT_EQ(gap_m, BruteSmallestGap(then, now));
+    EXPECT_NEAR(gap_m + 2.0 * kRadiusM, closest_m - 0.5 * step_m, 1e-9);
   }
 }
 

@@ -52,6 +52,7 @@ TEST(WorldAllocations, SteadyTicksAllocateNothing) {
     c.placement.random_heading = false;
     c.comms.range_m = 15.0;
     World world(c, {RoundRule::Kind::kPeriodic, c.dt_s, 60.0}, threads);  // a round every tick
+    world.set_measured_threads(false);  // every tick on the pool's paths
     std::vector<AlongX> agents(c.vehicle_count);
     std::vector<Agent*> pointers;
     for (AlongX& a : agents) pointers.push_back(&a);

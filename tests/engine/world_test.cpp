@@ -602,6 +602,7 @@ std::vector<uint64_t> CrowdRun(unsigned threads, uint32_t static_targets, double
   c.targets.static_count = static_targets;
   c.targets.moving_count = 4;
   World world(c, {RoundRule::Kind::kPeriodic, 0.05, 60.0}, threads);
+  world.set_measured_threads(false);  // every tick on the pool, however fast one thread is
   Fleet f;
   for (uint32_t i = 0; i < c.vehicle_count; ++i) f.Add(std::make_unique<WitnessAgent>(11, i));
   for (int k = 0; k < 150; ++k) world.Tick(f.agents);

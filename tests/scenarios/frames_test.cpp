@@ -111,6 +111,7 @@ TEST(FramesTest, FramesAreBitIdenticalForAScenarioAndSeedWhateverTheThreads) {
     RunOptions options;
     options.frames_dir = (root / std::to_string(dirs.size())).string();
     options.threads = threads;
+    options.measured_threads = false;  // every tick on all of them
     results.push_back(RunScenario(scenario, options));
     EXPECT_GT(results.back().frames_written, 5);
     EXPECT_EQ(results.back().frames_written, results.front().frames_written);

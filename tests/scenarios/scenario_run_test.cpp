@@ -71,6 +71,7 @@ TEST(ScenarioRun, AnyThreadCountGivesTheSameBits) {
     for (unsigned threads : {2u, 3u}) {
       RunOptions options;
       options.threads = threads;
+      options.measured_threads = false;  // every tick on all of them
       const RunResult r = RunScenario(s, options);
       EXPECT_EQ(r.state_hash, base.state_hash) << s.name << " on " << threads << " threads";
       EXPECT_EQ(r.rows, base.rows) << s.name << " on " << threads << " threads";
