@@ -9,6 +9,7 @@ add_library(swarm3d_engine STATIC
   physics.cpp
   proximity_sensor.cpp
   region.cpp
+  target_sensor.cpp
   targets.cpp
   vehicle.cpp
   vehicle_profile.cpp

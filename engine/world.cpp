@@ -3,7 +3,6 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -17,6 +16,7 @@
 #include "engine/proximity_sensor.h"
 #include "engine/region.h"
 #include "engine/rng.h"
+#include "engine/target_sensor.h"
 #include "engine/targets.h"
 #include "engine/vehicle.h"
 #include "engine/worker_pool.h"
@@ -28,8 +28,6 @@ namespace {
 constexpr int kVehicleGroup = 1 << 6;
 constexpr int kWallGroup = 1 << 7;
 constexpr uint64_t kNever = std::numeric_limits<uint64_t>::max();
-// up to this many targets, detection scans them all rather than building a grid
-constexpr size_t kTargetsScannedDirectly = 32;
 
 btVector3 ToBt(const Vec3& v) {
   return {static_cast<btScalar>(v.x), static_cast<btScalar>(v.y), static_cast<btScalar>(v.z)};
@@ -115,14 +113,8 @@ struct World::Impl {
   std::vector<uint32_t> inbox_offsets;
   Rng comms_rng;
 
-  // sensing: targets within R_s of each vehicle (CSR by vehicle), over a grid of the targets
-  UniformGrid target_grid;
-  std::vector<Vec3> target_positions;
-  std::array<std::vector<double>, 3> target_axes;  // target_positions per axis, for the direct scan
-  std::vector<TargetSighting> sightings;
-  std::vector<uint32_t> sighting_offsets;
-  std::vector<std::vector<TargetSighting>> chunk_sightings;  // per worker chunk, joined after
-  std::vector<uint32_t> chunk_first;                         // first vehicle of each chunk
+  // sensing: the targets within R_s of each vehicle
+  TargetSensor target_sensor;
 
   // proximity: every vehicle's sightings of the others and the walls, and their velocities
   ProximitySensor proximity;
@@ -157,6 +149,8 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned
       sphere(static_cast<btScalar>(config.profile.radius_m)),
       targets(config.targets, config.region, config.seed, config.trial),
       comms_rng(config.seed, config.trial, StreamKind::kComms, 0),
+      target_sensor(config.sensing.range_m, config.sensing.detect, config.vehicle_count,
+                    std::max(1u, threads)),
       proximity(config.region,
                 config.sensing.proximity_range_m > 0.0
                     ? config.sensing.proximity_range_m
@@ -211,9 +205,6 @@ World::Impl::Impl(const WorldConfig& config_in, const RoundRule& rules, unsigned
   broadcasts.assign(n, nullptr);
   observations.resize(n);
   inbox_offsets.assign(n + 1, 0);
-  sighting_offsets.assign(n + 1, 0);
-  chunk_sightings.resize(workers.threads());
-  chunk_first.assign(workers.threads(), 0);
   wall_onsets.assign(workers.threads(), 0);
   chunk_farthest2.assign(workers.threads(), 0.0);
 
@@ -275,8 +266,7 @@ void World::Impl::Sense() {
         o.round_start = round_start;
         o.self = snapshot.vehicles[i];
         o.inbox = {};
-        o.sightings = {sightings.data() + sighting_offsets[i],
-                       sightings.data() + sighting_offsets[i + 1]};
+        o.sightings = target_sensor.Sightings(static_cast<uint32_t>(i));
       },
       kMinParallelCheap);
 }
@@ -382,87 +372,7 @@ void World::Impl::ReadBack() {
 }
 
 void World::Impl::DetectTargets(double time_s, uint64_t round) {
-  sightings.clear();
-  std::fill(sighting_offsets.begin(), sighting_offsets.end(), 0);
-  if (targets.size() == 0) return;
-
-  std::span<TargetState> states = targets.states();
-  target_positions.resize(states.size());
-  for (size_t k = 0; k < states.size(); ++k) target_positions[k] = states[k].position_m;
-  const double rs = config.sensing.range_m;
-  // a few targets are scanned directly; many go into a grid
-  const bool use_grid = states.size() > kTargetsScannedDirectly;
-  if (use_grid) {
-    target_grid.Build(target_positions, {}, rs);
-  } else {
-    for (int a = 0; a < 3; ++a) {
-      target_axes[a].resize(states.size());
-      for (size_t k = 0; k < states.size(); ++k) target_axes[a][k] = target_positions[k][a];
-    }
-  }
-
-  // each vehicle's sightings sorted by target id, appended to its chunk's buffer (chunks in id
-  // order, so the joined buffer is the one-thread one)
-  const bool at_vertices = config.sensing.detect == DetectMode::kAtVertices;
-  const double rs2 = rs * rs;
-  const unsigned chunks = workers.ForRanges(
-      alive.size(),
-      [&](unsigned chunk, size_t first, size_t last) {
-        std::vector<TargetSighting>& out = chunk_sightings[chunk];
-        out.clear();
-        chunk_first[chunk] = static_cast<uint32_t>(first);
-        std::array<double, kTargetsScannedDirectly> d2{};
-        for (size_t i = first; i < last; ++i) {
-          sighting_offsets[i] = static_cast<uint32_t>(out.size());  // within the chunk, for now
-          if (!alive[i] || (at_vertices && !at_goal[i])) continue;
-          const size_t begin = out.size();
-          const Vec3 p = positions[i];
-          if (use_grid) {
-            target_grid.ForEachWithin(p, rs, [&](uint32_t k, double) {
-              if (states[k].active) out.push_back({TargetId{k}, target_positions[k]});
-            });
-            std::sort(out.begin() + static_cast<std::ptrdiff_t>(begin), out.end(),
-                      [](const auto& x, const auto& y) { return x.id < y.id; });
-          } else {
-            // all squared distances first (one array per axis, so the loop vectorizes), then the
-            // hits
-            const auto count = static_cast<uint32_t>(target_positions.size());
-            const double* tx = target_axes[0].data();
-            const double* ty = target_axes[1].data();
-            const double* tz = target_axes[2].data();
-            for (uint32_t k = 0; k < count; ++k) {
-              const double dx = tx[k] - p.x, dy = ty[k] - p.y, dz = tz[k] - p.z;
-              d2[k] = dx * dx + dy * dy + dz * dz;
-            }
-            for (uint32_t k = 0; k < count; ++k) {
-              if (d2[k] <= rs2 && states[k].active)
-                out.push_back({TargetId{k}, target_positions[k]});
-            }
-          }
-        }
-      },
-      kMinParallelCheap);
-
-  // join the chunks; then, in vehicle id order, the first to see a target finds it
-  const size_t n = alive.size();
-  for (unsigned c = 0; c < chunks; ++c) {
-    const size_t first = chunk_first[c];
-    const size_t last = c + 1 < chunks ? chunk_first[c + 1] : n;
-    const auto base = static_cast<uint32_t>(sightings.size());
-    for (size_t i = first; i < last; ++i) sighting_offsets[i] += base;
-    sightings.insert(sightings.end(), chunk_sightings[c].begin(), chunk_sightings[c].end());
-  }
-  sighting_offsets[n] = static_cast<uint32_t>(sightings.size());
-  for (uint32_t i = 0; i < n; ++i) {
-    for (uint32_t s = sighting_offsets[i]; s < sighting_offsets[i + 1]; ++s) {
-      TargetState& t = states[sightings[s].id.value];
-      if (t.found) continue;
-      t.found = true;
-      t.first_detect_time_s = time_s;
-      t.first_detect_round = round;
-      t.found_by = VehicleId{i};
-    }
-  }
+  target_sensor.Sense(targets.states(), positions, alive, at_goal, time_s, round, workers);
 }
 
 void World::Impl::DetectContacts() {

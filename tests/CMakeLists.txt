@@ -56,6 +56,7 @@ swarm3d_add_test(engine_comm_graph_test SOURCES engine/comm_graph_test.cpp LIBS 
 swarm3d_add_test(engine_proximity_sensor_test SOURCES engine/proximity_sensor_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_vehicle_test SOURCES engine/vehicle_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_targets_test SOURCES engine/targets_test.cpp LIBS swarm3d::engine)
+swarm3d_add_test(engine_target_sensor_test SOURCES engine/target_sensor_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_world_test SOURCES engine/world_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_world_alloc_test SOURCES engine/world_alloc_test.cpp LIBS swarm3d::engine)
 swarm3d_add_test(engine_worker_pool_test SOURCES engine/worker_pool_test.cpp LIBS swarm3d::engine)
