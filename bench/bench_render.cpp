@@ -157,6 +157,19 @@ void BM_Draw(benchmark::State& state) {
 }
 BENCHMARK(BM_Draw)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
+// a frame with nothing in its region: the fixed cost of clearing, drawing the box and reading
+// the pixels back
+void BM_DrawEmpty(benchmark::State& state) {
+  Scene scene = MakeScene(0, 66);
+  const double start_ms = ProcessCpuMs();
+  for (auto _ : state) {
+    render::Image image = RenderFrame(scene);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  ReportCpu(state, start_ms);
+}
+BENCHMARK(BM_DrawEmpty)->Unit(benchmark::kMillisecond);
+
 // the same with 4× multisampling, an option of the renderer for mesh scenes
 void BM_DrawMultisampled(benchmark::State& state) {
   const Scene scene = MakeScene(static_cast<int>(state.range(0)));

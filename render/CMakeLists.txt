@@ -5,12 +5,14 @@ add_library(swarm3d_render STATIC
   camera.cpp
   contact_sheet.cpp
   frame_recorder.cpp
+  half_res_layer.cpp
   mesh.cpp
   osmesa_context.cpp
   overlay.cpp
   png_writer.cpp
   scene_renderer.cpp
   shaders.cpp
+  trail_history.cpp
   video.cpp
 )
 target_link_libraries(swarm3d_render

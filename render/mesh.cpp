@@ -1,10 +1,13 @@
 #include "render/mesh.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,6 +38,53 @@ void AddTriangle(Mesh& mesh, const Point& a, const Point& b, const Point& c) {
 }
 
 }  // namespace
+
+Mesh Simplified(const Mesh& mesh, int cells) {
+  const size_t n = mesh.positions.size() / 3;
+  if (n == 0 || cells < 1) return mesh;
+  Point lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (size_t v = 0; v < n; ++v) {
+    for (size_t i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], static_cast<double>(mesh.positions[3 * v + i]));
+      hi[i] = std::max(hi[i], static_cast<double>(mesh.positions[3 * v + i]));
+    }
+  }
+  const double side = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-12}) / cells;
+  // each vertex's cube, and each cube's mean position, in first-seen order
+  std::map<std::array<int, 3>, size_t> cube_index;
+  std::vector<Point> sums;
+  std::vector<int> counts;
+  std::vector<size_t> cube_of(n);
+  for (size_t v = 0; v < n; ++v) {
+    std::array<int, 3> key{};
+    for (size_t i = 0; i < 3; ++i) {
+      const int cube = static_cast<int>(std::floor((mesh.positions[3 * v + i] - lo[i]) / side));
+      key[i] = std::clamp(cube, 0, cells - 1);  // the far faces belong to the last cube
+    }
+    const auto [it, added] = cube_index.emplace(key, sums.size());
+    if (added) {
+      sums.push_back({0, 0, 0});
+      counts.push_back(0);
+    }
+    cube_of[v] = it->second;
+    for (size_t i = 0; i < 3; ++i) sums[it->second][i] += mesh.positions[3 * v + i];
+    ++counts[it->second];
+  }
+  for (size_t c = 0; c < sums.size(); ++c) {
+    for (double& x : sums[c]) x /= counts[c];
+  }
+  Mesh out;
+  std::set<std::array<size_t, 3>> kept;  // cube triples, sorted, so a face and its twin count once
+  for (size_t t = 0; t + 2 < n; t += 3) {
+    const size_t a = cube_of[t], b = cube_of[t + 1], c = cube_of[t + 2];
+    if (a == b || b == c || a == c) continue;
+    std::array<size_t, 3> key{a, b, c};
+    std::sort(key.begin(), key.end());
+    if (!kept.insert(key).second) continue;
+    AddTriangle(out, sums[a], sums[b], sums[c]);
+  }
+  return out.positions.empty() ? mesh : out;
+}
 
 std::string AssetDir() {
   const char* env = std::getenv("SWARM3D_ASSETS");
@@ -75,8 +125,8 @@ Mesh LoadObjMesh(const std::string& path) {
         const long index = std::strtol(corner.c_str(), nullptr, 10);
         const long resolved = index < 0 ? static_cast<long>(vertices.size()) + index + 1 : index;
         if (resolved < 1 || resolved > static_cast<long>(vertices.size())) {
-          Fail(path, line, "face refers to vertex " + corner + " of " +
-                               std::to_string(vertices.size()));
+          Fail(path, line,
+               "face refers to vertex " + corner + " of " + std::to_string(vertices.size()));
         }
         corners.push_back(static_cast<size_t>(resolved - 1));
       }

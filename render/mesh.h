@@ -19,6 +19,12 @@ struct Mesh {
   int VertexCount() const { return static_cast<int>(positions.size() / 3); }
 };
 
+/// A coarser copy for vehicles drawn a few pixels long, by vertex clustering: the mesh's bounding
+/// box is cut into cubes of 1/cells of its longest side, each cube's vertices merge at their mean,
+/// and triangles that collapse (two corners in one cube) or repeat (the same three cubes) go.
+/// Face normals are worked out again. A mesh that would lose every triangle comes back whole.
+Mesh Simplified(const Mesh& mesh, int cells);
+
 /// Reads the v and f records of an OBJ file (polygons fanned into triangles, other records
 /// ignored); throws std::runtime_error naming the file and line on any error.
 Mesh LoadObjMesh(const std::string& path);

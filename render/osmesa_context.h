@@ -58,6 +58,8 @@ namespace swarm3d::render {
   X(PFNGLUNIFORM3FPROC, Uniform3f, glUniform3f)                                    \
   X(PFNGLUNIFORM1IPROC, Uniform1i, glUniform1i)                                    \
   X(PFNGLUNIFORM1FPROC, Uniform1f, glUniform1f)                                    \
+  X(PFNGLUNIFORM2FPROC, Uniform2f, glUniform2f)                                    \
+  X(PFNGLUNIFORM4FPROC, Uniform4f, glUniform4f)                                    \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers, glGenFramebuffers)                  \
   X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer, glBindFramebuffer)                  \
   X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers, glDeleteFramebuffers)         \
@@ -69,7 +71,15 @@ namespace swarm3d::render {
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer,                     \
     glFramebufferRenderbuffer)                                                     \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus, glCheckFramebufferStatus) \
-  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer, glBlitFramebuffer)
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer, glBlitFramebuffer)                  \
+  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate, glBlendFuncSeparate)            \
+  X(PFNGLGENTEXTURESPROC, GenTextures, glGenTextures)                              \
+  X(PFNGLBINDTEXTUREPROC, BindTexture, glBindTexture)                              \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures, glDeleteTextures)                     \
+  X(PFNGLTEXIMAGE2DPROC, TexImage2D, glTexImage2D)                                 \
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri, glTexParameteri)                        \
+  X(PFNGLACTIVETEXTUREPROC, ActiveTexture, glActiveTexture)                        \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D, glFramebufferTexture2D)
 
 /// Entry points of the current GL context, loaded once per context.
 struct GlApi {

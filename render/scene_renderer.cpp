@@ -17,7 +17,7 @@ using engine::Vec3;
 // per-instance and per-vertex layouts (floats)
 constexpr int kLineFloats = 7;    // x y z r g b a
 constexpr int kSphereFloats = 8;  // x y z radius r g b a
-constexpr int kMeshFloats = 10;   // x y z scale yaw pitch r g b a
+constexpr int kMeshFloats = 12;   // x y z scale cos ψ sin ψ cos θ sin θ r g b a
 
 // sphere shading modes of the impostor programs (shaders::SphereFragmentSource)
 constexpr int kSolid = 0;
@@ -61,6 +61,11 @@ void SetMatrix(const GlApi& gl, unsigned program, const char* name, const Mat4& 
 void SetVec3(const GlApi& gl, unsigned program, const char* name, const Vec3& v) {
   gl.Uniform3f(gl.GetUniformLocation(program, name), static_cast<float>(v.x),
                static_cast<float>(v.y), static_cast<float>(v.z));
+}
+
+// one coordinate (row 0 x, 1 y, 3 w) of point p in clip space
+double ClipRow(const Mat4& m, int row, const Vec3& p) {
+  return m(row, 0) * p.x + m(row, 1) * p.y + m(row, 2) * p.z + m(row, 3);
 }
 
 void FloatAttrib(const GlApi& gl, unsigned index, int size, int stride_floats, int offset_floats,
@@ -111,28 +116,9 @@ struct SceneRenderer::Programs {
 struct SceneRenderer::Buffers {
   unsigned line_vao = 0, line_vbo = 0;
   unsigned sphere_vao = 0, corner_vbo = 0, sphere_vbo = 0;
-  unsigned uav_vao = 0, uav_vbo = 0;
-  unsigned auv_vao = 0, auv_vbo = 0;
+  std::array<unsigned, 4> mesh_vao{}, mesh_vbo{};  ///< by MeshSlot
   unsigned mesh_instance_vbo = 0;
 };
-
-void TrailHistory::Record(const engine::Snapshot& snapshot, int max_points) {
-  const size_t keep = static_cast<size_t>(std::max(0, max_points));
-  auto append = [keep](std::deque<Vec3>& trail, const Vec3& p) {
-    trail.push_back(p);
-    while (trail.size() > keep) trail.pop_front();
-  };
-  vehicles_.resize(snapshot.vehicles.size());
-  for (size_t i = 0; i < snapshot.vehicles.size(); ++i) {
-    append(vehicles_[i], snapshot.vehicles[i].pose.position_m);
-  }
-  targets_.resize(snapshot.targets.size());
-  for (size_t i = 0; i < snapshot.targets.size(); ++i) {
-    if (snapshot.targets[i].kind != engine::TargetKind::kStatic) {
-      append(targets_[i], snapshot.targets[i].position_m);
-    }
-  }
-}
 
 double MarkerSize(const engine::Snapshot& snapshot, double view_marker_m) {
   double size_m = view_marker_m > 0 ? view_marker_m : 0.018 * engine::Norm(snapshot.region.Size());
@@ -181,8 +167,11 @@ SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
   context_.MakeCurrent();
   const Mesh uav = LoadObjMesh(AssetPath("uav.obj"));
   const Mesh auv = LoadObjMesh(AssetPath("auv.obj"));
-  uav_vertices_ = uav.VertexCount();
-  auv_vertices_ = auv.VertexCount();
+  // a vehicle a few pixels long shows no more than 8 cubes along its length: 100 triangles of
+  // the UAV's 272, 62 of the AUV's 204 (a frame's meshes cost ~0.2 µs a triangle on llvmpipe)
+  constexpr int kCoarseCells = 8;
+  const std::array<Mesh, 4> meshes{uav, Simplified(uav, kCoarseCells), auv,
+                                   Simplified(auv, kCoarseCells)};
 
   programs_->lines = LinkProgram(gl_, shaders::kLineVs, shaders::kLineFs, "lines");
   for (int mode = 0; mode < 4; ++mode) {
@@ -235,11 +224,13 @@ SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
     FloatAttrib(gl_, 1, 3, 6, 3, 0);
     gl_.BindBuffer(GL_ARRAY_BUFFER, b.mesh_instance_vbo);
     FloatAttrib(gl_, 2, 4, kMeshFloats, 0, 1);
-    FloatAttrib(gl_, 3, 2, kMeshFloats, 4, 1);
-    FloatAttrib(gl_, 4, 4, kMeshFloats, 6, 1);
+    FloatAttrib(gl_, 3, 4, kMeshFloats, 4, 1);
+    FloatAttrib(gl_, 4, 4, kMeshFloats, 8, 1);
   };
-  make_mesh(uav, b.uav_vao, b.uav_vbo);
-  make_mesh(auv, b.auv_vao, b.auv_vbo);
+  for (size_t slot = 0; slot < meshes.size(); ++slot) {
+    make_mesh(meshes[slot], b.mesh_vao[slot], b.mesh_vbo[slot]);
+    mesh_vertices_[slot] = meshes[slot].VertexCount();
+  }
   gl_.BindVertexArray(0);
 
   // on request, a 4× multisampled target, resolved into the osmesa buffer after each frame
@@ -262,6 +253,7 @@ SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) samples_ = 4;
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   }
+  shell_layer_ = std::make_unique<HalfResLayer>(gl_, context_.Width(), context_.Height());
   const GLenum error = gl_.GetError();
   if (error != GL_NO_ERROR) {
     throw std::runtime_error("render: GL error " + std::to_string(error) +
@@ -271,12 +263,14 @@ SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
 
 SceneRenderer::~SceneRenderer() {
   context_.MakeCurrent();
+  shell_layer_.reset();
   Buffers& b = *buffers_;
-  const unsigned vaos[] = {b.line_vao, b.sphere_vao, b.uav_vao, b.auv_vao};
-  const unsigned vbos[] = {b.line_vbo, b.corner_vbo, b.sphere_vbo,
-                           b.uav_vbo,  b.auv_vbo,    b.mesh_instance_vbo};
-  gl_.DeleteVertexArrays(4, vaos);
-  gl_.DeleteBuffers(6, vbos);
+  const unsigned vaos[] = {b.line_vao, b.sphere_vao};
+  const unsigned vbos[] = {b.line_vbo, b.corner_vbo, b.sphere_vbo, b.mesh_instance_vbo};
+  gl_.DeleteVertexArrays(2, vaos);
+  gl_.DeleteBuffers(4, vbos);
+  gl_.DeleteVertexArrays(static_cast<GLsizei>(b.mesh_vao.size()), b.mesh_vao.data());
+  gl_.DeleteBuffers(static_cast<GLsizei>(b.mesh_vbo.size()), b.mesh_vbo.data());
   gl_.DeleteProgram(programs_->lines);
   for (unsigned program : programs_->spheres) gl_.DeleteProgram(program);
   gl_.DeleteProgram(programs_->meshes);
@@ -311,15 +305,67 @@ void SceneRenderer::DrawSpheres(const std::vector<float>& instances, int mode) {
                           static_cast<GLsizei>(instances.size() / kSphereFloats));
 }
 
-void SceneRenderer::DrawMeshes(const std::vector<float>& instances, bool water) {
+void SceneRenderer::DrawMeshes(const std::vector<float>& instances, size_t slot) {
   if (instances.empty()) return;
   gl_.UseProgram(programs_->meshes);
-  gl_.BindVertexArray(water ? buffers_->auv_vao : buffers_->uav_vao);
+  gl_.BindVertexArray(buffers_->mesh_vao[slot]);
   gl_.BindBuffer(GL_ARRAY_BUFFER, buffers_->mesh_instance_vbo);
   gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
                  instances.data(), GL_STREAM_DRAW);
-  gl_.DrawArraysInstanced(GL_TRIANGLES, 0, water ? auv_vertices_ : uav_vertices_,
+  gl_.DrawArraysInstanced(GL_TRIANGLES, 0, mesh_vertices_[slot],
                           static_cast<GLsizei>(instances.size() / kMeshFloats));
+}
+
+bool SceneRenderer::DrawShellLayer(const engine::Snapshot& snapshot, const Mat4& view_proj,
+                                   const Mat4& projection) {
+  // many overlapping shells thin out, so the middle of a swarm does not turn into fog
+  const auto shell_alpha = static_cast<float>(
+      0.16 * std::min(1.0, std::sqrt(40.0 / std::max<double>(1.0, snapshot.vehicles.size()))));
+  std::vector<float>& shells = shells_;
+  shells.clear();
+  for (const auto& v : snapshot.vehicles) {
+    if (v.alive) {
+      AddSphere(shells, v.pose.position_m, snapshot.sensing_range_m, palette::kSensing,
+                shell_alpha);
+    }
+  }
+  // a hundred shells cover the swarm several times over: at full size their fragments were the
+  // largest cost of the coverage demo's frames, and they are soft enough for a quarter of them
+  const PixelRect area = ShellArea(shells, view_proj, projection);
+  if (area.Empty()) return false;
+  shell_layer_->Begin(area);
+  DrawSpheres(shells, kShell);
+  shell_layer_->End();
+  return true;
+}
+
+PixelRect SceneRenderer::ShellArea(const std::vector<float>& shells, const Mat4& view_proj,
+                                   const Mat4& projection) const {
+  const int width = context_.Width(), height = context_.Height();
+  const PixelRect frame{0, 0, width, height};
+  double x0 = width, y0 = height, x1 = 0, y1 = 0;
+  for (size_t k = 0; k + kSphereFloats <= shells.size(); k += kSphereFloats) {
+    const Vec3 p{shells[k], shells[k + 1], shells[k + 2]};
+    const double radius_m = shells[k + 3];
+    const double cx = ClipRow(view_proj, 0, p), cy = ClipRow(view_proj, 1, p);
+    const double w = ClipRow(view_proj, 3, p);
+    if (w < 1e-6) return frame;  // at or behind the camera: anywhere
+    // the impostor quad faces the camera at its centre's depth: a square of half side
+    // radius·P/w in clip units, one pixel of margin for the soft edge
+    const double hx = radius_m * projection(0, 0) / w * 0.5 * width + 2.0;
+    const double hy = radius_m * projection(1, 1) / w * 0.5 * height + 2.0;
+    const double sx = (cx / w + 1.0) * 0.5 * width, sy = (cy / w + 1.0) * 0.5 * height;
+    x0 = std::min(x0, sx - hx);
+    y0 = std::min(y0, sy - hy);
+    x1 = std::max(x1, sx + hx);
+    y1 = std::max(y1, sy + hy);
+  }
+  PixelRect area;
+  area.x0 = static_cast<int>(std::clamp(std::floor(x0), 0.0, static_cast<double>(width)));
+  area.y0 = static_cast<int>(std::clamp(std::floor(y0), 0.0, static_cast<double>(height)));
+  area.x1 = static_cast<int>(std::clamp(std::ceil(x1), 0.0, static_cast<double>(width)));
+  area.y1 = static_cast<int>(std::clamp(std::ceil(y1), 0.0, static_cast<double>(height)));
+  return area;
 }
 
 void SceneRenderer::DrawMarks(const engine::Overlay& overlay, double marker_m) {
@@ -373,6 +419,12 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
   gl_.UseProgram(programs_->meshes);
   SetVec3(gl_, programs_->meshes, "u_light", kLightDir);
 
+  // the sensing spheres first, into their own layer: drawn into the frame later, the frame's
+  // scene would be flushed half-drawn (every tile stored and loaded again)
+  const bool shells = spec.show_sensing && snapshot.sensing_range_m > 0 &&
+                      snapshot.vehicles.size() <= kMaxDetailVehicles &&
+                      DrawShellLayer(snapshot, view_proj, projection);
+
   // clear the target: multisampled unless thousands of impostors make it too slow
   const bool msaa = samples_ > 1 && snapshot.vehicles.size() <= kMaxMeshVehicles;
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo_ : 0);
@@ -421,6 +473,9 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
     }
   }
   DrawLines(lines, line_px);
+  // the sensing spheres over the region and under everything in it: no vehicle is veiled by a
+  // shell (a frame of a dense swarm would be a fog with washed-out vehicles)
+  if (shells) shell_layer_->Composite();
 
   // opaque spheres: targets, impostor vehicles
   // (edges fade by alpha: to coverage when multisampled, else blended)
@@ -436,23 +491,33 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
               t.found ? palette::kTargetFound : palette::kTargetHidden, 1.0f);
   }
   const bool meshes = snapshot.vehicles.size() <= kMaxMeshVehicles;
-  std::vector<float>& mesh_instances = mesh_instances_;
-  mesh_instances.clear();
+  // by level of detail: the full mesh, or the coarse one for a vehicle under kCoarseBelowPx long
+  std::array<std::vector<float>*, 2> mesh_instances{&mesh_instances_, &coarse_instances_};
+  for (std::vector<float>* list : mesh_instances) list->clear();
+  const double length_px_per_w = 2.0 * marker_m * projection(1, 1) * 0.5 * height;
   for (const auto& v : snapshot.vehicles) {
     const Rgb colour = v.alive ? palette::kVehicle : palette::kFailed;
     if (!meshes) {
       AddSphere(solids, v.pose.position_m, 0.6 * marker_m, colour, 1.0f);
       continue;
     }
-    Push(mesh_instances, v.pose.position_m);
-    mesh_instances.insert(mesh_instances.end(),
-                          {static_cast<float>(marker_m), static_cast<float>(v.pose.yaw_rad),
-                           static_cast<float>(v.pose.pitch_rad)});
-    Push(mesh_instances, colour, 1.0f);
+    const double w = ClipRow(view_proj, 3, v.pose.position_m);
+    const bool coarse = w > 0 && length_px_per_w < kCoarseBelowPx * w;
+    std::vector<float>& list = *mesh_instances[coarse ? 1 : 0];
+    Push(list, v.pose.position_m);
+    // the turn's sines and cosines once a vehicle, not at each of its vertices
+    list.insert(list.end(),
+                {static_cast<float>(marker_m), static_cast<float>(std::cos(v.pose.yaw_rad)),
+                 static_cast<float>(std::sin(v.pose.yaw_rad)),
+                 static_cast<float>(std::cos(v.pose.pitch_rad)),
+                 static_cast<float>(std::sin(v.pose.pitch_rad))});
+    Push(list, colour, 1.0f);
   }
   DrawSpheres(solids, kSolid);
   if (msaa) gl_.Disable(GL_SAMPLE_ALPHA_TO_COVERAGE);
-  DrawMeshes(mesh_instances, spec.medium == engine::Medium::kWater);
+  const size_t medium_slot = spec.medium == engine::Medium::kWater ? 2 : 0;
+  DrawMeshes(mesh_instances_, medium_slot);
+  DrawMeshes(coarse_instances_, medium_slot + 1);
 
   // translucent passes: trails, links, then sensing spheres, without depth writes
   gl_.Enable(GL_BLEND);
@@ -510,20 +575,6 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
   // one pixel wide (on the coverage demo, 1.33 px links and trails cost about a tenth of the
   // frames' time)
   DrawLines(faded, faded.size() / kLineFloats > 2000 ? 1.0f : line_px);
-  if (spec.show_sensing && snapshot.sensing_range_m > 0 && detail) {
-    // many overlapping shells thin out, so the middle of a swarm does not turn into fog
-    const auto shell_alpha = static_cast<float>(
-        0.16 * std::min(1.0, std::sqrt(40.0 / std::max<double>(1.0, snapshot.vehicles.size()))));
-    std::vector<float>& shells = shells_;
-    shells.clear();
-    for (const auto& v : snapshot.vehicles) {
-      if (v.alive) {
-        AddSphere(shells, v.pose.position_m, snapshot.sensing_range_m, palette::kSensing,
-                  shell_alpha);
-      }
-    }
-    DrawSpheres(shells, kShell);
-  }
   if (spec.show_grid) DrawMarks(overlay, marker_m);
   gl_.DepthMask(GL_TRUE);
 

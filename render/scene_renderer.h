@@ -3,6 +3,7 @@
 // slots, targets, fading trails and communication links. Reads only; never changes the run.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <memory>
 #include <string>
@@ -12,9 +13,11 @@
 #include "engine/overlay.h"
 #include "engine/snapshot.h"
 #include "render/camera.h"
+#include "render/half_res_layer.h"
 #include "render/osmesa_context.h"
 #include "render/overlay.h"
 #include "render/render_spec.h"
+#include "render/trail_history.h"
 
 namespace swarm3d::render {
 
@@ -36,19 +39,6 @@ inline constexpr Rgb kGoal{1.00f, 0.93f, 0.45f};
 inline constexpr Rgb kFictitious{0.92f, 0.94f, 1.00f};
 }  // namespace palette
 
-/// Past positions of vehicles and moving targets, one point per captured frame.
-class TrailHistory {
- public:
-  /// Appends the snapshot's positions, keeping at most max_points per trail.
-  void Record(const engine::Snapshot& snapshot, int max_points);
-  const std::vector<std::deque<engine::Vec3>>& Vehicles() const { return vehicles_; }
-  const std::vector<std::deque<engine::Vec3>>& Targets() const { return targets_; }
-
- private:
-  std::vector<std::deque<engine::Vec3>> vehicles_;
-  std::vector<std::deque<engine::Vec3>> targets_;  // empty deques for static targets
-};
-
 /// Renders scenes into an OSMesa context. Spheres have shader-smoothed edges; on request, mesh
 /// scenes are also 4× multisampled (about 3× the cost on llvmpipe, so frame recording skips it).
 class SceneRenderer {
@@ -65,6 +55,10 @@ class SceneRenderer {
   /// structure, where thousands of crossing lines would only veil the frame and cost a third of
   /// it (the coverage demo's R_c links almost every pair of its 121 vehicles: ~5 000 links).
   static constexpr size_t kShortestLinks = 2000;
+  /// A vehicle drawn shorter than this (pixels) is drawn with its coarse mesh (mesh.h
+  /// Simplified): at the coverage demo's 20–30 pixels the detail cannot be seen, and the full
+  /// meshes cost a quarter of the frame.
+  static constexpr double kCoarseBelowPx = 40.0;
 
   /// Compiles the shaders and loads the UAV and AUV meshes from the assets folder; throws
   /// std::runtime_error naming a missing asset or a GL failure.
@@ -82,9 +76,16 @@ class SceneRenderer {
  private:
   struct Programs;
   struct Buffers;
+  /// Draws the sensing spheres into shell_layer_; false when none is in view.
+  bool DrawShellLayer(const engine::Snapshot& snapshot, const Mat4& view_proj,
+                      const Mat4& projection);
+  /// The frame pixels the shells cover (all of it when one is behind the camera).
+  PixelRect ShellArea(const std::vector<float>& shells, const Mat4& view_proj,
+                      const Mat4& projection) const;
   void DrawLines(const std::vector<float>& vertices, float width_px);
   void DrawSpheres(const std::vector<float>& instances, int mode);
-  void DrawMeshes(const std::vector<float>& instances, bool water);
+  /// Draws instances of mesh slot: 0 UAV, 1 coarse UAV, 2 AUV, 3 coarse AUV.
+  void DrawMeshes(const std::vector<float>& instances, size_t slot);
   void DrawMarks(const engine::Overlay& overlay, double marker_m);
 
   OsmesaContext& context_;
@@ -93,12 +94,13 @@ class SceneRenderer {
   unsigned msaa_fbo_ = 0;
   unsigned msaa_colour_ = 0;
   unsigned msaa_depth_ = 0;
-  int uav_vertices_ = 0;
-  int auv_vertices_ = 0;
+  std::array<int, 4> mesh_vertices_{};  // by DrawMeshes slot
   std::unique_ptr<Programs> programs_;
   std::unique_ptr<Buffers> buffers_;
+  std::unique_ptr<HalfResLayer> shell_layer_;  // the sensing spheres are drawn at half size
   // per-frame vertex and instance streams, kept so frames reuse their capacity
-  std::vector<float> lines_, discs_, rings_, solids_, mesh_instances_, faded_, shells_;
+  std::vector<float> lines_, discs_, rings_, solids_, mesh_instances_, coarse_instances_, faded_,
+      shells_;
   std::vector<std::pair<double, size_t>> link_order_;
 };
 

@@ -94,14 +94,13 @@ inline constexpr const char* kMeshVs = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 i_pos_scale;
-layout(location = 3) in vec2 i_yaw_pitch;
+layout(location = 3) in vec4 i_turn;  // cos ψ, sin ψ, cos θ, sin θ
 layout(location = 4) in vec4 i_colour;
 uniform mat4 u_view_proj;
 out vec3 v_normal;
 out vec4 v_colour;
 void main() {
-  float cy = cos(i_yaw_pitch.x), sy = sin(i_yaw_pitch.x);
-  float cp = cos(i_yaw_pitch.y), sp = sin(i_yaw_pitch.y);
+  float cy = i_turn.x, sy = i_turn.y, cp = i_turn.z, sp = i_turn.w;
   mat3 ry = mat3(cp, 0.0, -sp, 0.0, 1.0, 0.0, sp, 0.0, cp);
   mat3 rz = mat3(cy, sy, 0.0, -sy, cy, 0.0, 0.0, 0.0, 1.0);
   mat3 r = rz * ry;

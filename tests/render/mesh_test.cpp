@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -55,6 +57,56 @@ TEST(MeshTest, PolygonsAreFannedAndNegativeIndicesResolve) {
   const Mesh mesh = LoadObjMesh(path);
   EXPECT_EQ(mesh.VertexCount(), 9);
   EXPECT_FLOAT_EQ(mesh.normals[2], 1.0f);
+}
+
+// the bounding box of a mesh's positions: min x y z, max x y z
+std::array<float, 6> Bounds(const Mesh& mesh) {
+  std::array<float, 6> b{1e30f, 1e30f, 1e30f, -1e30f, -1e30f, -1e30f};
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    b[i % 3] = std::min(b[i % 3], mesh.positions[i]);
+    b[3 + i % 3] = std::max(b[3 + i % 3], mesh.positions[i]);
+  }
+  return b;
+}
+
+TEST(MeshTest, SimplifiedMeshesAreCoarserAndKeepTheirExtent) {
+  for (const char* name : {"uav.obj", "auv.obj"}) {
+    const Mesh mesh = LoadObjMesh(AssetPath(name));
+    const Mesh coarse = Simplified(mesh, 8);
+    EXPECT_GT(coarse.VertexCount(), 30) << name;  // still a vehicle, not a blob
+    EXPECT_LT(coarse.VertexCount(), mesh.VertexCount() / 2) << name;
+    EXPECT_EQ(coarse.VertexCount() % 3, 0);
+    ASSERT_EQ(coarse.normals.size(), coarse.positions.size());
+    for (size_t i = 0; i < coarse.normals.size(); i += 3) {
+      EXPECT_NEAR(std::hypot(coarse.normals[i], coarse.normals[i + 1], coarse.normals[i + 2]),
+                  1.0, 1e-5);
+    }
+    // merged vertices sit at their cube's mean: inside the original box, and the length (nose
+    // to tail, one cube at most lost at each end) nearly kept
+    const auto full = Bounds(mesh), cut = Bounds(coarse);
+    const float cube = (full[3] - full[0]) / 8;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_GE(cut[k], full[k] - 1e-5f) << name;
+      EXPECT_LE(cut[3 + k], full[3 + k] + 1e-5f) << name;
+    }
+    EXPECT_GT(cut[3] - cut[0], full[3] - full[0] - 2 * cube) << name;
+  }
+}
+
+TEST(MeshTest, SimplifiedKeepsWhatFitsItsCubesAndDropsTwins) {
+  const auto dir = TempDir("simplify");
+  // a unit cube's six faces, and the top face again turned over: at 4 cubes a side no corner
+  // shares a cube, so the cube stays as it is and the twin goes
+  std::ofstream(dir / "cube.obj")
+      << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+         "f 4 3 2 1\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf 5 8 7 6\n";
+  const Mesh cube = LoadObjMesh((dir / "cube.obj").string());
+  ASSERT_EQ(cube.VertexCount(), 14 * 3);
+  const Mesh kept = Simplified(cube, 4);
+  EXPECT_EQ(kept.VertexCount(), 12 * 3);
+  EXPECT_EQ(Bounds(kept), Bounds(cube));
+  // one cube for everything: nothing would be left, so the mesh comes back whole
+  EXPECT_EQ(Simplified(cube, 1).VertexCount(), cube.VertexCount());
 }
 
 TEST(MeshTest, BadFilesNameFileAndLine) {

@@ -154,6 +154,31 @@ TEST_F(SceneRendererTest, SensingSphereTintsAroundTheVehicle) {
   EXPECT_GT(tinted.b, tinted.r);
 }
 
+TEST_F(SceneRendererTest, SensingSphereReachesItsOutlineOnEverySideAndVeilsNoVehicle) {
+  const engine::Vec3 centre = snapshot_.vehicles[0].pose.position_m;
+  int vx = 0, vy = 0;
+  Project(centre, vx, vy);
+  const Rgb8 bare = At(Render(), vx, vy);
+  spec_.show_sensing = true;
+  const Image image = Render();
+  // drawn at half size, then over the frame: tinted out to the outline in every direction
+  // (the layer's rectangle covers the whole sphere), background beyond it
+  for (const engine::Vec3& d : {engine::Vec3{1, 0, 0}, engine::Vec3{-1, 0, 0},
+                                engine::Vec3{0, 1, 0}, engine::Vec3{0, -1, 0}}) {
+    int x = 0, y = 0;
+    Project(centre + d * 1.8, x, y);
+    EXPECT_FALSE(IsBackground(At(image, x, y))) << d.x << " " << d.y;
+    Project(centre + d * 2.4, x, y);
+    EXPECT_TRUE(IsBackground(At(image, x, y))) << d.x << " " << d.y;
+  }
+  // the vehicle is drawn over the spheres, in its own colour
+  const Rgb8 seen = At(image, vx, vy);
+  EXPECT_TRUE(IsOrange(seen));
+  EXPECT_EQ(seen.r, bare.r);
+  EXPECT_EQ(seen.g, bare.g);
+  EXPECT_EQ(seen.b, bare.b);
+}
+
 bool IsTeal(Rgb8 c) { return c.g > 150 && c.b > 140 && c.r < 110; }
 
 // pixels within radius_px of (x, y) that pass the test

@@ -1,0 +1,136 @@
+// The half-resolution layer composites to what blending each shape onto the frame gives: the
+// premultiplied "over" algebra, the area it was given and nothing outside it.
+#include "render/half_res_layer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "render/osmesa_context.h"
+#include "render/png_writer.h"
+#include "render/shaders.h"
+
+namespace swarm3d::render {
+namespace {
+
+constexpr int kWidth = 64;
+constexpr int kHeight = 48;
+
+constexpr const char* kFillVs = R"(#version 330 core
+void main() {
+  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  gl_Position = vec4(corner, 0.0, 1.0);
+}
+)";
+constexpr const char* kFillFs = R"(#version 330 core
+uniform vec4 u_colour;
+out vec4 o_colour;
+void main() { o_colour = u_colour; }
+)";
+
+struct Colour {
+  float r, g, b, a;
+};
+
+class HalfResLayerTest : public ::testing::Test {
+ protected:
+  HalfResLayerTest() : context_(kWidth, kHeight), gl_(context_.Gl()) {
+    program_ = LinkProgram(gl_, kFillVs, kFillFs, "fill");
+    gl_.GenVertexArrays(1, &vao_);
+  }
+  ~HalfResLayerTest() override {
+    gl_.DeleteVertexArrays(1, &vao_);
+    gl_.DeleteProgram(program_);
+  }
+
+  // the viewport filled with one colour, blended as the state says
+  void Fill(const Colour& c) {
+    gl_.UseProgram(program_);
+    const int location = gl_.GetUniformLocation(program_, "u_colour");
+    ASSERT_GE(location, 0);
+    gl_.Uniform4f(location, c.r, c.g, c.b, c.a);
+    gl_.BindVertexArray(vao_);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  }
+
+  void ClearFrame(const Colour& c) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.Viewport(0, 0, kWidth, kHeight);
+    gl_.ClearColor(c.r, c.g, c.b, 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+
+  Image Read() {
+    Image image(kWidth, kHeight);
+    context_.ReadRgb(image.rgb);
+    return image;
+  }
+
+  OsmesaContext context_;
+  const GlApi& gl_;
+  unsigned program_ = 0;
+  unsigned vao_ = 0;
+};
+
+TEST_F(HalfResLayerTest, CompositeEqualsBlendingEachShapeOntoTheFrame) {
+  const Colour background{0.10f, 0.20f, 0.30f, 1.0f};
+  const Colour first{0.90f, 0.40f, 0.10f, 0.35f};
+  const Colour second{0.20f, 0.60f, 1.00f, 0.50f};
+  // the reference: both blended straight onto the frame
+  ClearFrame(background);
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  Fill(first);
+  Fill(second);
+  const Image direct = Read();
+
+  // the same through the layer, composited over the area's rectangle only
+  HalfResLayer layer(gl_, kWidth, kHeight);
+  const PixelRect area{8, 6, 40, 30};
+  layer.Begin(area);
+  Fill(first);
+  Fill(second);
+  layer.End();
+  ClearFrame(background);
+  layer.Composite();
+  ASSERT_EQ(gl_.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+  const Image composited = Read();
+
+  // image rows run top-down, GL rows bottom-up
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const int gl_y = kHeight - 1 - y;
+      const bool inside = x >= area.x0 && x < area.x1 && gl_y >= area.y0 && gl_y < area.y1;
+      for (int k = 0; k < 3; ++k) {
+        const int got = composited.Pixel(x, y)[k];
+        if (inside) {
+          // two 8-bit roundings in the layer and one in the composite
+          EXPECT_NEAR(got, direct.Pixel(x, y)[k], 3) << x << "," << y;
+        } else {
+          const float bg = k == 0 ? background.r : k == 1 ? background.g : background.b;
+          EXPECT_NEAR(got, std::lround(bg * 255.0f), 1) << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
+TEST_F(HalfResLayerTest, BeginClearsWhatTheLastFrameLeft) {
+  const Colour background{0.0f, 0.0f, 0.0f, 1.0f};
+  HalfResLayer layer(gl_, kWidth, kHeight);
+  const PixelRect area{0, 0, kWidth, kHeight};
+  layer.Begin(area);
+  Fill({1.0f, 1.0f, 1.0f, 1.0f});
+  layer.End();
+  layer.Begin(area);  // a frame with nothing in the layer
+  layer.End();
+  ClearFrame(background);
+  layer.Composite();
+  const Image image = Read();
+  for (size_t i = 0; i < image.rgb.size(); ++i) ASSERT_EQ(image.rgb[i], 0) << i;
+}
+
+}  // namespace
+}  // namespace swarm3d::render
