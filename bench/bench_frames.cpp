@@ -2,7 +2,7 @@
 // alternately, the median wall and CPU time of each and their ratio (issue target: frames at
 // most 1.5× the run). CPU time is the process's, all threads (llvmpipe's included), so it shows
 // the work when a busy machine distorts the wall time. Prints a table; run from the source tree:
-//   build/release/bench/bench_frames [scenario.yaml] [pairs]
+//   build/release/bench/bench_frames [scenario.yaml] [pairs] [threads with frames]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
       argc > 1 ? argv[1]
                : std::string(SWARM3D_SCENARIO_DIR) + "/coverage_truncated_octahedron.yaml";
   const int pairs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+  const unsigned frame_threads = argc > 3 ? static_cast<unsigned>(std::max(1, std::atoi(argv[3]))) : 0;
   const auto frames_dir = std::filesystem::temp_directory_path() / "swarm3d_bench_frames";
   sc::Warnings warnings;
   std::vector<double> wall[2], cpu[2];
@@ -49,7 +50,8 @@ int main(int argc, char** argv) {
           path, {with ? "render.enabled=true" : "render.enabled=false"}, &warnings);
       sc::RunOptions options;
       options.frames_dir = frames_dir.string();
-      options.threads = std::max(1u, std::thread::hardware_concurrency());  // as `swarm3d run`
+      options.threads = with && frame_threads > 0 ? frame_threads
+                                                  : sc::DefaultRunThreads(with);  // as `swarm3d run`
       const double cpu0 = CpuSeconds();
       const auto start = std::chrono::steady_clock::now();
       const sc::RunResult result = sc::RunScenario(scenario, options);

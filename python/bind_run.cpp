@@ -100,7 +100,7 @@ PyRunResult Run(const PyScenario& s, const std::string& out, bool frames, unsign
   SignalWatch watch;
   scenarios::RunOptions options;
   options.allow_frames = frames;
-  options.threads = threads;
+  options.threads = threads > 0 ? threads : scenarios::DefaultRunThreads(frames);
   options.interrupt = watch.flag();
   options.progress = [&watch](const scenarios::RunProgress&) { watch.Poll(); };
   options.progress_interval_s = 0.2;

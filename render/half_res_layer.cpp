@@ -18,12 +18,13 @@ void main() {
 }
 )";
 
-// the layer's texel under this frame pixel, bilinear: premultiplied colour and coverage
+// the layer's texel under this frame pixel (premultiplied colour and coverage), unfiltered: a
+// bilinear fetch cost half as much again as the whole composite, and the shapes are soft enough
+// that their 2×2 blocks do not show
 constexpr const char* kCompositeFs = R"(#version 330 core
 uniform sampler2D u_layer;
-uniform vec2 u_frame_size;
 out vec4 o_colour;
-void main() { o_colour = texture(u_layer, gl_FragCoord.xy / u_frame_size); }
+void main() { o_colour = texelFetch(u_layer, ivec2(gl_FragCoord.xy) / 2, 0); }
 )";
 
 int Half(int n) { return (n + 1) / 2; }
@@ -40,8 +41,8 @@ HalfResLayer::HalfResLayer(const GlApi& gl, int width, int height)
   gl_.BindTexture(GL_TEXTURE_2D, texture_);
   gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, layer_width_, layer_height_, 0, GL_RGBA,
                  GL_UNSIGNED_BYTE, nullptr);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl_.BindTexture(GL_TEXTURE_2D, 0);
@@ -72,7 +73,7 @@ void HalfResLayer::Begin(const PixelRect& area) {
   area_ = area;
   gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
   gl_.Viewport(0, 0, layer_width_, layer_height_);
-  // the layer's texels under area, one texel beyond for the bilinear footprint
+  // the layer's texels under area (and one beyond each side)
   gl_.Enable(GL_SCISSOR_TEST);
   const int x0 = std::max(0, area.x0 / 2 - 1), y0 = std::max(0, area.y0 / 2 - 1);
   const int x1 = std::min(layer_width_, Half(area.x1) + 1);
@@ -102,8 +103,6 @@ void HalfResLayer::Composite() {
   // premultiplied over: layer + frame·(1 − coverage)
   gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl_.UseProgram(program_);
-  gl_.Uniform2f(gl_.GetUniformLocation(program_, "u_frame_size"), static_cast<float>(width_),
-                static_cast<float>(height_));
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, texture_);
   gl_.BindVertexArray(vao_);

@@ -2,7 +2,8 @@
 // soft, overlapping shapes (the sensing spheres) whose fragments, not their detail, are the cost
 // of a frame on llvmpipe. Quarter the fragments, the same blend: the layer holds premultiplied
 // colour accumulated with the "over" operator, and "over" is associative, so compositing the layer
-// equals blending each shape onto the frame in turn (up to the resampling).
+// equals blending each shape onto the frame in turn, up to the resampling (a texel is 2×2 frame
+// pixels) and 8-bit rounding.
 #pragma once
 
 #include "render/osmesa_context.h"

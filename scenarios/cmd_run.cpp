@@ -11,7 +11,6 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "controllers/registry.h"
@@ -36,7 +35,8 @@ constexpr char kRunHelp[] =
     "  --set KEY=VALUE    change any scenario key before validation, e.g. --set comms.range=30\n"
     "                     (repeatable; VALUE is YAML: 3, fixed_wing, [100, 100, 50])\n"
     "  --threads N        threads a tick's per-vehicle stages run on (default: the\n"
-    "                     machine's cores); the results are the same for any N\n"
+    "                     machine's cores, one fewer with frames: the renderer needs\n"
+    "                     one); the results are the same for any N\n"
     "  --quiet            no progress on stderr\n"
     "  --frames           also render PNG frames into DIR/frames/\n"
     "  --frames-every N   a frame every N rounds (implies --frames)\n"
@@ -198,7 +198,7 @@ int CmdRun(int argc, char** argv) {
   std::string out_dir;
   std::vector<std::string> sets;
   bool quiet = false;
-  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  unsigned threads = 0;  // 0: DefaultRunThreads, once the scenario says whether frames are drawn
   try {
     ArgReader args(argc, argv);
     while (!args.Done()) {
@@ -279,7 +279,7 @@ int CmdRun(int argc, char** argv) {
 
   // run
   RunOptions options;
-  options.threads = threads;
+  options.threads = threads > 0 ? threads : DefaultRunThreads(scenario.render.enabled);
   options.interrupt = &interrupts.flag();
   ProgressLine progress;
   if (!quiet) options.progress = [&progress](const RunProgress& p) { progress.Show(p); };

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "controllers/registry.h"
 #include "engine/world.h"
@@ -369,6 +370,11 @@ const controllers::Algorithm& ScenarioRun::algorithm() const { return *impl_->al
 const std::vector<std::string>& ScenarioRun::columns() const { return impl_->columns; }
 const std::vector<std::vector<double>>& ScenarioRun::rows() const { return impl_->rows; }
 RunResult ScenarioRun::Finish() { return impl_->Finish(); }
+
+unsigned DefaultRunThreads(bool frames) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return frames && cores > 1 ? cores - 1 : cores;
+}
 
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   ScenarioRun run(scenario, options);

@@ -115,4 +115,11 @@ class ScenarioRun {
 /// Runs the scenario to its stop rule. Throws std::runtime_error (or ParamError) on failure.
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
 
+/// The threads a run's ticks get when the user names none (`swarm3d run`, swarm3d.run): the
+/// machine's cores, one fewer when frames are drawn. The renderer keeps a core busy (llvmpipe
+/// rasterizes on every core, and on the coverage demo frames cost about what the run does), and a
+/// second simulation thread then only competes with it: on 2 cores, the demo with frames took
+/// 3.00 s with 2 simulation threads and 2.82 s with 1 (bench_frames).
+unsigned DefaultRunThreads(bool frames);
+
 }  // namespace swarm3d::scenarios

@@ -14,7 +14,6 @@ vehicles through the same guidance and collision avoidance.
 """
 
 import math as _math
-import os as _os
 import warnings as _warnings
 
 from . import _core
@@ -109,10 +108,10 @@ def run(scenario, out=None, frames=False, threads=None):
     folder defaults to the CLI's ``out/<name>/``) the folder ``swarm3d run`` writes is written,
     as one unit: ``metrics.csv``, ``summary.json``, ``frames/`` and, when the scenario asks,
     ``metrics.png`` and ``run.mp4``. A tick's per-vehicle stages run on ``threads`` threads
-    (default: the machine's cores, as ``swarm3d run``); the results are the same for any count. The GIL is
-    released while the run goes; Ctrl-C stops it.
+    (default, as ``swarm3d run``: the machine's cores, one fewer when frames are drawn); the results
+    are the same for any count. The GIL is released while the run goes; Ctrl-C stops it.
     """
-    threads = _threads(threads, _os.cpu_count() or 1)
+    threads = _threads(threads, 0)  # 0: the C++ default, which knows whether frames are drawn
     return _core._run(scenario, "" if out is None else str(out), bool(frames), threads)
 
 
