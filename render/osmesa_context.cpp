@@ -2,6 +2,7 @@
 
 #include <GL/osmesa.h>
 
+#include <cstring>
 #include <stdexcept>
 
 // mesa keeps each osmesa framebuffer (under 0.5 kB) in a global list it never frees, which
@@ -94,11 +95,11 @@ void OsmesaContext::ReadRgb(std::vector<uint8_t>& rgb) {
   for (int y = 0; y < height_; ++y) {
     const uint8_t* src = buffer_.data() + static_cast<size_t>(height_ - 1 - y) * w * 4;
     uint8_t* dst = rgb.data() + static_cast<size_t>(y) * w * 3;
-    for (size_t x = 0; x < w; ++x) {
-      dst[3 * x + 0] = src[4 * x + 0];
-      dst[3 * x + 1] = src[4 * x + 1];
-      dst[3 * x + 2] = src[4 * x + 2];
-    }
+    // four bytes a pixel, the next pixel overwriting the alpha: one load and one store instead
+    // of three of each (the last pixel of a row, whose alpha would spill over, goes bytewise)
+    size_t x = 0;
+    for (; x + 1 < w; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
+    for (size_t k = 0; k < 3; ++k) dst[3 * x + k] = src[4 * x + k];
   }
 }
 

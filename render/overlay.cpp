@@ -4,6 +4,7 @@
 #include FT_FREETYPE_H
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -122,12 +123,22 @@ void TextOverlay::DrawText(Image& image, int x, int y, const std::string& text, 
 void FillRect(Image& image, int x, int y, int width, int height, Rgb colour, float opacity) {
   const int x0 = std::max(0, x), y0 = std::max(0, y);
   const int x1 = std::min(image.width, x + width), y1 = std::min(image.height, y + height);
+  if (x1 <= x0 || y1 <= y0) return;
+  // one opacity over the whole rectangle: each channel's 256 results, looked up (the panels are
+  // tens of thousands of pixels a frame)
+  std::array<std::array<uint8_t, 256>, 3> blended{};
+  const float channel[3] = {colour.r, colour.g, colour.b};
+  for (size_t k = 0; k < 3; ++k) {
+    for (int v = 0; v < 256; ++v) {
+      blended[k][static_cast<size_t>(v)] = Blend(static_cast<uint8_t>(v), channel[k], opacity);
+    }
+  }
   for (int py = y0; py < y1; ++py) {
-    for (int px = x0; px < x1; ++px) {
-      uint8_t* p = image.Pixel(px, py);
-      p[0] = Blend(p[0], colour.r, opacity);
-      p[1] = Blend(p[1], colour.g, opacity);
-      p[2] = Blend(p[2], colour.b, opacity);
+    uint8_t* p = image.Pixel(x0, py);
+    for (int px = x0; px < x1; ++px, p += 3) {
+      p[0] = blended[0][p[0]];
+      p[1] = blended[1][p[1]];
+      p[2] = blended[2][p[2]];
     }
   }
 }

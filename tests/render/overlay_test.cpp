@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace swarm3d::render {
 namespace {
 
@@ -71,6 +73,26 @@ TEST(OverlayTest, FillRectBlendsAndClips) {
   FillRect(image, 2, 2, 10, 10, {1, 1, 1}, 0.5f);
   EXPECT_EQ(image.Pixel(3, 3)[0], 128);
   EXPECT_EQ(image.Pixel(1, 1)[0], 0);
+}
+
+TEST(OverlayTest, FillRectBlendsEveryValueOfEveryChannel) {
+  // every byte value under a panel of three different channel values
+  Image image(256, 1);
+  for (int x = 0; x < 256; ++x) {
+    for (int k = 0; k < 3; ++k) image.Pixel(x, 0)[k] = static_cast<uint8_t>((x + 85 * k) % 256);
+  }
+  const Image before = image;
+  const Rgb colour{0.2f, 0.55f, 0.9f};
+  const float opacity = 0.45f;
+  FillRect(image, 0, 0, 256, 1, colour, opacity);
+  const float channel[3] = {colour.r, colour.g, colour.b};
+  for (int x = 0; x < 256; ++x) {
+    for (int k = 0; k < 3; ++k) {
+      const float v = static_cast<float>(before.Pixel(x, 0)[k]) * (1.0f - opacity) +
+                      channel[k] * 255.0f * opacity;
+      EXPECT_EQ(image.Pixel(x, 0)[k], std::lround(v)) << x << " " << k;
+    }
+  }
 }
 
 }  // namespace
