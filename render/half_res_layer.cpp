@@ -10,14 +10,6 @@ namespace swarm3d::render {
 
 namespace {
 
-// a triangle covering the viewport, from the vertex index alone (no vertex buffer)
-constexpr const char* kCompositeVs = R"(#version 330 core
-void main() {
-  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
-  gl_Position = vec4(corner, 0.0, 1.0);
-}
-)";
-
 // the layer's texel under this frame pixel (premultiplied colour and coverage), unfiltered: a
 // bilinear fetch cost half as much again as the whole composite, and the shapes are soft enough
 // that their 2×2 blocks do not show
@@ -51,7 +43,7 @@ HalfResLayer::HalfResLayer(const GlApi& gl, int width, int height)
   gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
   const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
-  program_ = LinkProgram(gl_, kCompositeVs, kCompositeFs, "half-resolution layer");
+  program_ = LinkProgram(gl_, shaders::kViewportTriangleVs, kCompositeFs, "half-resolution layer");
   gl_.UseProgram(program_);
   gl_.Uniform1i(gl_.GetUniformLocation(program_, "u_layer"), 0);
   gl_.GenVertexArrays(1, &vao_);

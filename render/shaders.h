@@ -1,5 +1,6 @@
 // The GLSL programs of the scene renderer (GL 3.3 core, as llvmpipe runs them): flat-coloured
-// lines, camera-facing quads shaded as spheres, shells, discs or rings, and instanced meshes.
+// lines, camera-facing quads shaded as spheres, shells, discs or rings, instanced meshes, and a
+// triangle covering the viewport (for full-frame passes).
 #pragma once
 
 #include <string>
@@ -25,6 +26,14 @@ inline constexpr const char* kLineFs = R"(#version 330 core
 in vec4 v_colour;
 out vec4 o_colour;
 void main() { o_colour = v_colour; }
+)";
+
+// a triangle covering the viewport, from the vertex index alone (draw 3 vertices, no buffer)
+inline constexpr const char* kViewportTriangleVs = R"(#version 330 core
+void main() {
+  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  gl_Position = vec4(corner, 0.0, 1.0);
+}
 )";
 
 // camera-facing quads shaded as spheres

@@ -17,12 +17,6 @@ namespace {
 constexpr int kWidth = 64;
 constexpr int kHeight = 48;
 
-constexpr const char* kFillVs = R"(#version 330 core
-void main() {
-  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
-  gl_Position = vec4(corner, 0.0, 1.0);
-}
-)";
 constexpr const char* kFillFs = R"(#version 330 core
 uniform vec4 u_colour;
 out vec4 o_colour;
@@ -36,7 +30,7 @@ struct Colour {
 class HalfResLayerTest : public ::testing::Test {
  protected:
   HalfResLayerTest() : context_(kWidth, kHeight), gl_(context_.Gl()) {
-    program_ = LinkProgram(gl_, kFillVs, kFillFs, "fill");
+    program_ = LinkProgram(gl_, shaders::kViewportTriangleVs, kFillFs, "fill");
     gl_.GenVertexArrays(1, &vao_);
   }
   ~HalfResLayerTest() override {
