@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -33,13 +34,15 @@ double Median(std::vector<double> v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  namespace sc = swarm3d::scenarios;
+namespace sc = swarm3d::scenarios;
+
+int Bench(int argc, char** argv) {
   const std::string path =
       argc > 1 ? argv[1]
                : std::string(SWARM3D_SCENARIO_DIR) + "/coverage_truncated_octahedron.yaml";
   const int pairs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
-  const unsigned frame_threads = argc > 3 ? static_cast<unsigned>(std::max(1, std::atoi(argv[3]))) : 0;
+  const unsigned frame_threads =
+      argc > 3 ? static_cast<unsigned>(std::max(1, std::atoi(argv[3]))) : 0;
   const auto frames_dir = std::filesystem::temp_directory_path() / "swarm3d_bench_frames";
   sc::Warnings warnings;
   std::vector<double> wall[2], cpu[2];
@@ -50,8 +53,9 @@ int main(int argc, char** argv) {
           path, {with ? "render.enabled=true" : "render.enabled=false"}, &warnings);
       sc::RunOptions options;
       options.frames_dir = frames_dir.string();
-      options.threads = with && frame_threads > 0 ? frame_threads
-                                                  : sc::DefaultRunThreads(with);  // as `swarm3d run`
+      options.threads = with && frame_threads > 0
+                            ? frame_threads
+                            : sc::DefaultRunThreads(with);  // as `swarm3d run`
       const double cpu0 = CpuSeconds();
       const auto start = std::chrono::steady_clock::now();
       const sc::RunResult result = sc::RunScenario(scenario, options);
@@ -73,4 +77,13 @@ int main(int argc, char** argv) {
               1000.0 * (Median(wall[1]) - Median(wall[0])) / std::max(frames, 1),
               1000.0 * (Median(cpu[1]) - Median(cpu[0])) / std::max(frames, 1));
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return Bench(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_frames: %s\n", e.what());
+    return 1;
+  }
 }
