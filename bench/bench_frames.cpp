@@ -12,7 +12,6 @@
 #include <exception>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "scenarios/loader.h"

@@ -12,11 +12,13 @@ namespace {
 
 // the layer's texel under this frame pixel (premultiplied colour and coverage), unfiltered: a
 // bilinear fetch cost half as much again as the whole composite, and the shapes are soft enough
-// that their 2×2 blocks do not show
+// that their 2×2 blocks do not show. u_scale is the layer's size over the frame's (½, or a hair
+// more on an odd side, whose layer has the extra half texel)
 constexpr const char* kCompositeFs = R"(#version 330 core
 uniform sampler2D u_layer;
+uniform vec2 u_scale;
 out vec4 o_colour;
-void main() { o_colour = texelFetch(u_layer, ivec2(gl_FragCoord.xy) / 2, 0); }
+void main() { o_colour = texelFetch(u_layer, ivec2(gl_FragCoord.xy * u_scale), 0); }
 )";
 
 int Half(int n) { return (n + 1) / 2; }
@@ -46,6 +48,9 @@ HalfResLayer::HalfResLayer(const GlApi& gl, int width, int height)
   program_ = LinkProgram(gl_, shaders::kViewportTriangleVs, kCompositeFs, "half-resolution layer");
   gl_.UseProgram(program_);
   gl_.Uniform1i(gl_.GetUniformLocation(program_, "u_layer"), 0);
+  gl_.Uniform2f(gl_.GetUniformLocation(program_, "u_scale"),
+                static_cast<float>(layer_width_) / static_cast<float>(width_),
+                static_cast<float>(layer_height_) / static_cast<float>(height_));
   gl_.GenVertexArrays(1, &vao_);
   const GLenum error = gl_.GetError();
   if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {

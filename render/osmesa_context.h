@@ -58,6 +58,7 @@ namespace swarm3d::render {
   X(PFNGLUNIFORM3FPROC, Uniform3f, glUniform3f)                                    \
   X(PFNGLUNIFORM1IPROC, Uniform1i, glUniform1i)                                    \
   X(PFNGLUNIFORM1FPROC, Uniform1f, glUniform1f)                                    \
+  X(PFNGLUNIFORM2FPROC, Uniform2f, glUniform2f)                                    \
   X(PFNGLUNIFORM4FPROC, Uniform4f, glUniform4f)                                    \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers, glGenFramebuffers)                  \
   X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer, glBindFramebuffer)                  \

@@ -116,7 +116,7 @@ struct SceneRenderer::Programs {
 struct SceneRenderer::Buffers {
   unsigned line_vao = 0, line_vbo = 0;
   unsigned sphere_vao = 0, corner_vbo = 0, sphere_vbo = 0;
-  std::array<unsigned, 4> mesh_vao{}, mesh_vbo{};  ///< by MeshSlot
+  std::array<unsigned, 4> mesh_vao{}, mesh_vbo{};  ///< by DrawMeshes slot
   unsigned mesh_instance_vbo = 0;
 };
 
@@ -253,12 +253,12 @@ SceneRenderer::SceneRenderer(OsmesaContext& context, bool multisample)
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) samples_ = 4;
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   }
-  shell_layer_ = std::make_unique<HalfResLayer>(gl_, context_.Width(), context_.Height());
   const GLenum error = gl_.GetError();
   if (error != GL_NO_ERROR) {
     throw std::runtime_error("render: GL error " + std::to_string(error) +
                              " while setting up the scene renderer");
   }
+  shell_layer_ = std::make_unique<HalfResLayer>(gl_, context_.Width(), context_.Height());
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -349,9 +349,12 @@ PixelRect SceneRenderer::ShellArea(const std::vector<float>& shells, const Mat4&
     const double radius_m = shells[k + 3];
     const double cx = ClipRow(view_proj, 0, p), cy = ClipRow(view_proj, 1, p);
     const double w = ClipRow(view_proj, 3, p);
-    if (w < 1e-6) return frame;  // at or behind the camera: anywhere
-    // the impostor quad faces the camera at its centre's depth: a square of half side
-    // radius·P/w in clip units, one pixel of margin for the soft edge
+    // the impostor quad faces the camera at its centre's depth: behind the camera, all of it is
+    // clipped; at the camera, it is anywhere
+    if (w <= 0.0) continue;
+    if (w < 1e-6) return frame;
+    // a square of half side radius·P/w in clip units, with two pixels of margin for the layer's
+    // texels that overhang the frame's pixels
     const double hx = radius_m * projection(0, 0) / w * 0.5 * width + 2.0;
     const double hy = radius_m * projection(1, 1) / w * 0.5 * height + 2.0;
     const double sx = (cx / w + 1.0) * 0.5 * width, sy = (cy / w + 1.0) * 0.5 * height;
@@ -419,10 +422,13 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
   gl_.UseProgram(programs_->meshes);
   SetVec3(gl_, programs_->meshes, "u_light", kLightDir);
 
+  // nothing is cut by the near or far plane (the region's edges from inside the box, too)
+  gl_.Enable(GL_DEPTH_CLAMP);
+  // sensing spheres and trails only for swarms where they do not fog the frame
+  const bool detail = snapshot.vehicles.size() <= kMaxDetailVehicles;
   // the sensing spheres first, into their own layer: drawn into the frame later, the frame's
   // scene would be flushed half-drawn (every tile stored and loaded again)
-  const bool shells = spec.show_sensing && snapshot.sensing_range_m > 0 &&
-                      snapshot.vehicles.size() <= kMaxDetailVehicles &&
+  const bool shells = spec.show_sensing && snapshot.sensing_range_m > 0 && detail &&
                       DrawShellLayer(snapshot, view_proj, projection);
 
   // clear the target: multisampled unless thousands of impostors make it too slow
@@ -432,8 +438,6 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
   gl_.ClearColor(palette::kBackground.r, palette::kBackground.g, palette::kBackground.b, 1.0f);
   gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl_.Enable(GL_DEPTH_TEST);
-  // nothing is cut by the near or far plane (the region's edges from inside the box, too)
-  gl_.Enable(GL_DEPTH_CLAMP);
   gl_.DepthFunc(GL_LEQUAL);
   gl_.Enable(GL_BLEND);
   gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -519,12 +523,11 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
   DrawMeshes(mesh_instances_, medium_slot);
   DrawMeshes(coarse_instances_, medium_slot + 1);
 
-  // translucent passes: trails, links, then sensing spheres, without depth writes
+  // translucent passes: trails and links, then the marks, without depth writes
   gl_.Enable(GL_BLEND);
   gl_.DepthMask(GL_FALSE);
   std::vector<float>& faded = faded_;
   faded.clear();
-  const bool detail = snapshot.vehicles.size() <= kMaxDetailVehicles;
   if (spec.show_trails && trails != nullptr && detail) {
     auto add_trail = [&faded](const std::deque<Vec3>& trail, Rgb colour) {
       const double n = static_cast<double>(trail.size());

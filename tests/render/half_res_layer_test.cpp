@@ -111,6 +111,36 @@ TEST_F(HalfResLayerTest, CompositeEqualsBlendingEachShapeOntoTheFrame) {
   }
 }
 
+TEST(HalfResLayerOddTest, AnOddFrameReadsTheTexelUnderEachPixel) {
+  // 63 pixels wide: the layer is 32 texels, each 63/32 pixels. Texels 0..23 filled end where the
+  // frame's x = 24·63/32 = 47.25: pixel 46 (centre 46.5) is in, pixel 47 (47.5) out; reading
+  // texel x/2 would put pixel 47 in
+  constexpr int kOddWidth = 63, kOddHeight = 35;
+  OsmesaContext context(kOddWidth, kOddHeight);
+  const GlApi& gl = context.Gl();
+  const unsigned program = LinkProgram(gl, shaders::kViewportTriangleVs, kFillFs, "fill");
+  unsigned vao = 0;
+  gl.GenVertexArrays(1, &vao);
+  HalfResLayer layer(gl, kOddWidth, kOddHeight);
+  layer.Begin({0, 0, kOddWidth, kOddHeight});
+  gl.Viewport(0, 0, 24, 18);  // the layer's first 24 texel columns
+  gl.UseProgram(program);
+  gl.Uniform4f(gl.GetUniformLocation(program, "u_colour"), 1.0f, 1.0f, 1.0f, 1.0f);
+  gl.BindVertexArray(vao);
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  layer.End();
+  gl.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  layer.Composite();
+  Image image(kOddWidth, kOddHeight);
+  context.ReadRgb(image.rgb);
+  const int row = kOddHeight - 1 - 4;  // GL row 4, inside the filled texel rows
+  EXPECT_EQ(image.Pixel(46, row)[0], 255);
+  EXPECT_EQ(image.Pixel(47, row)[0], 0);
+  gl.DeleteVertexArrays(1, &vao);
+  gl.DeleteProgram(program);
+}
+
 TEST_F(HalfResLayerTest, BeginClearsWhatTheLastFrameLeft) {
   const Colour background{0.0f, 0.0f, 0.0f, 1.0f};
   HalfResLayer layer(gl_, kWidth, kHeight);

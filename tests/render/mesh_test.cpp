@@ -78,8 +78,8 @@ TEST(MeshTest, SimplifiedMeshesAreCoarserAndKeepTheirExtent) {
     EXPECT_EQ(coarse.VertexCount() % 3, 0);
     ASSERT_EQ(coarse.normals.size(), coarse.positions.size());
     for (size_t i = 0; i < coarse.normals.size(); i += 3) {
-      EXPECT_NEAR(std::hypot(coarse.normals[i], coarse.normals[i + 1], coarse.normals[i + 2]),
-                  1.0, 1e-5);
+      const float* n = coarse.normals.data() + i;
+      EXPECT_NEAR(std::hypot(n[0], n[1], n[2]), 1.0, 1e-5);
     }
     // merged vertices sit at their cube's mean: inside the original box, and the length (nose
     // to tail, one cube at most lost at each end) nearly kept
@@ -105,6 +105,13 @@ TEST(MeshTest, SimplifiedKeepsWhatFitsItsCubesAndDropsTwins) {
   const Mesh kept = Simplified(cube, 4);
   EXPECT_EQ(kept.VertexCount(), 12 * 3);
   EXPECT_EQ(Bounds(kept), Bounds(cube));
+  // a vertex on the box's far side is in the last cube, not one past it: here the second
+  // triangle's two far corners share a cube and it goes, the first stays
+  std::ofstream(dir / "far.obj") << "v 0 0 0\nv 0.5 0 0\nv 0 0.5 0\nv 1 1 0\nv 0.9 1 0\n"
+                                    "f 1 2 3\nf 1 4 5\n";
+  const Mesh far = LoadObjMesh((dir / "far.obj").string());
+  ASSERT_EQ(far.VertexCount(), 6);
+  EXPECT_EQ(Simplified(far, 4).VertexCount(), 3);
   // one cube for everything: nothing would be left, so the mesh comes back whole
   EXPECT_EQ(Simplified(cube, 1).VertexCount(), cube.VertexCount());
 }

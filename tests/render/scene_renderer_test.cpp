@@ -127,6 +127,14 @@ TEST_F(SceneRendererTest, MultisampledRendererDrawsTheSameScene) {
   Project(snapshot_.targets[0].position_m, x, y);
   EXPECT_TRUE(IsRed(At(image, x, y)));
   EXPECT_TRUE(IsBackground(At(image, 3, 3)));
+  // the sensing spheres' layer composites into the multisampled target as into the plain one
+  spec_.show_sensing = true;
+  msaa.Draw(snapshot_, overlay_, camera_, spec_, nullptr);
+  context_.ReadRgb(image.rgb);
+  const Image plain = Render();
+  Project(snapshot_.vehicles[0].pose.position_m + engine::Vec3{0.0, -1.2, 0.0}, x, y);
+  EXPECT_FALSE(IsBackground(At(image, x, y)));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(image.Pixel(x, y)[k], plain.Pixel(x, y)[k], 2) << k;
 }
 
 TEST_F(SceneRendererTest, FoundTargetTurnsGreenAndFailedVehicleGrey) {
@@ -431,6 +439,52 @@ TEST(SceneRendererHeadingTest, MeshPointsAlongYawAndPitch) {
   ASSERT_GT(north.count, 20);
   EXPECT_LT(north.y, cy - 3);
   EXPECT_NEAR(north.x, cx, 1.5);
+}
+
+TEST(SceneRendererDetailTest, SmallVehiclesUseTheCoarseMesh) {
+  // a mesh whose coarse copy loses a part: a 3×3 square and, beside it, a small flag that falls
+  // into one of the 8 cubes a side (model units; the model is scaled by the marker size)
+  const auto dir = std::filesystem::temp_directory_path() / "swarm3d_detail_assets";
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"uav.obj", "auv.obj"}) {
+    std::ofstream(dir / name) << "v 0 0 0\nv 3 0 0\nv 3 3 0\nv 0 3 0\n"
+                                 "v 3.55 0.05 0\nv 3.95 0.05 0\nv 3.75 0.45 0\n"
+                                 "f 1 2 3 4\nf 5 6 7\n";
+  }
+  ASSERT_EQ(setenv("SWARM3D_ASSETS", dir.c_str(), 1), 0);
+  OsmesaContext context(kWidth, kHeight);
+  SceneRenderer renderer(context);
+  unsetenv("SWARM3D_ASSETS");
+  engine::Snapshot snapshot;
+  snapshot.region = {{0, 0, 0}, {100, 100, 100}};
+  snapshot.vehicles.resize(1);
+  const engine::Vec3 centre{50, 50, 50};
+  snapshot.vehicles[0].pose.position_m = centre;
+  RenderSpec spec;
+  spec.show_sensing = spec.show_grid = spec.show_links = spec.show_trails = false;
+  // seen from above at height h: the flag (model (3.75, 0.25, 0)) shows only in the full mesh,
+  // the square's middle in both. A vehicle is 2 model units long: 2·marker_m = 1 m, about
+  // 66 px from 5 m and 16 px from 20 m (SceneRenderer::kCoarseBelowPx is 40)
+  auto render = [&](double h, const engine::Vec3& model_point) {
+    Camera above;
+    above.eye_m = centre + engine::Vec3{0, 0, h};
+    above.target_m = centre;
+    above.up = {0, 1, 0};
+    above.near_m = 0.5;
+    above.far_m = 200.0;
+    above.marker_m = 0.5;
+    renderer.Draw(snapshot, {}, above, spec, nullptr);
+    Image image(kWidth, kHeight);
+    context.ReadRgb(image.rgb);
+    double x = 0, y = 0;
+    EXPECT_TRUE(ProjectToPixel(above, kWidth, kHeight, centre + model_point * 0.5, x, y));
+    return Near(image, static_cast<int>(x), static_cast<int>(y), IsOrange);
+  };
+  const engine::Vec3 flag{3.75, 0.18, 0}, square{1.5, 1.5, 0};
+  EXPECT_TRUE(render(5.0, flag));
+  EXPECT_TRUE(render(5.0, square));
+  EXPECT_FALSE(render(20.0, flag));
+  EXPECT_TRUE(render(20.0, square));
 }
 
 TEST(TrailHistoryTest, KeepsTheLastPointsOfEachTrail) {
