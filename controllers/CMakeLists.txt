@@ -41,7 +41,8 @@ target_link_libraries(swarm3d_controllers PUBLIC
 add_library(swarm3d::controllers ALIAS swarm3d_controllers)
 
 # swarm3d_coverage: complete sensing coverage and shapes on the four grids (ch. 2).
-add_library(swarm3d_coverage STATIC coverage.cpp spread_agent.cpp shape_formation.cpp)
+add_library(swarm3d_coverage STATIC coverage.cpp spread_agent.cpp spread_rivals.cpp
+  shape_formation.cpp)
 target_link_libraries(swarm3d_coverage PUBLIC swarm3d::grid_checks)
 add_library(swarm3d::coverage ALIAS swarm3d_coverage)
 if(SWARM3D_SANITIZE)
