@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -387,19 +388,27 @@ Centroid OrangeCentroid(const Image& image) {
   return c;
 }
 
-TEST(SceneRendererHeadingTest, MeshPointsAlongYawAndPitch) {
-  const auto dir = std::filesystem::temp_directory_path() / "swarm3d_heading_assets";
+// a renderer whose UAV and AUV are both the mesh obj (OBJ text), read from an assets folder of
+// its own (name)
+std::unique_ptr<SceneRenderer> RendererWithMesh(OsmesaContext& context, const std::string& name,
+                                                const std::string& obj) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
   std::filesystem::create_directories(dir);
-  for (const char* name : {"uav.obj", "auv.obj"}) {
-    std::ofstream(dir / name)
-        << "v 0 -0.3 -0.3\nv 1 -0.3 -0.3\nv 1 0.3 -0.3\nv 0 0.3 -0.3\n"
-           "v 0 -0.3 0.3\nv 1 -0.3 0.3\nv 1 0.3 0.3\nv 0 0.3 0.3\n"
-           "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
-  }
-  ASSERT_EQ(setenv("SWARM3D_ASSETS", dir.c_str(), 1), 0);
-  OsmesaContext context(kWidth, kHeight);
-  SceneRenderer renderer(context);
+  for (const char* file : {"uav.obj", "auv.obj"}) std::ofstream(dir / file) << obj;
+  EXPECT_EQ(setenv("SWARM3D_ASSETS", dir.c_str(), 1), 0);
+  auto renderer = std::make_unique<SceneRenderer>(context);
   unsetenv("SWARM3D_ASSETS");
+  return renderer;
+}
+
+TEST(SceneRendererHeadingTest, MeshPointsAlongYawAndPitch) {
+  OsmesaContext context(kWidth, kHeight);
+  const auto made =
+      RendererWithMesh(context, "swarm3d_heading_assets",
+                       "v 0 -0.3 -0.3\nv 1 -0.3 -0.3\nv 1 0.3 -0.3\nv 0 0.3 -0.3\n"
+                       "v 0 -0.3 0.3\nv 1 -0.3 0.3\nv 1 0.3 0.3\nv 0 0.3 0.3\n"
+                       "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  SceneRenderer& renderer = *made;
   engine::Snapshot snapshot;
   snapshot.region = {{0, 0, 0}, {10, 10, 10}};
   snapshot.vehicles.resize(1);
@@ -444,17 +453,12 @@ TEST(SceneRendererHeadingTest, MeshPointsAlongYawAndPitch) {
 TEST(SceneRendererDetailTest, SmallVehiclesUseTheCoarseMesh) {
   // a mesh whose coarse copy loses a part: a 3×3 square and, beside it, a small flag that falls
   // into one of the 8 cubes a side (model units; the model is scaled by the marker size)
-  const auto dir = std::filesystem::temp_directory_path() / "swarm3d_detail_assets";
-  std::filesystem::create_directories(dir);
-  for (const char* name : {"uav.obj", "auv.obj"}) {
-    std::ofstream(dir / name) << "v 0 0 0\nv 3 0 0\nv 3 3 0\nv 0 3 0\n"
-                                 "v 3.55 0.05 0\nv 3.95 0.05 0\nv 3.75 0.45 0\n"
-                                 "f 1 2 3 4\nf 5 6 7\n";
-  }
-  ASSERT_EQ(setenv("SWARM3D_ASSETS", dir.c_str(), 1), 0);
   OsmesaContext context(kWidth, kHeight);
-  SceneRenderer renderer(context);
-  unsetenv("SWARM3D_ASSETS");
+  const auto made = RendererWithMesh(context, "swarm3d_detail_assets",
+                                     "v 0 0 0\nv 3 0 0\nv 3 3 0\nv 0 3 0\n"
+                                     "v 3.55 0.05 0\nv 3.95 0.05 0\nv 3.75 0.45 0\n"
+                                     "f 1 2 3 4\nf 5 6 7\n");
+  SceneRenderer& renderer = *made;
   engine::Snapshot snapshot;
   snapshot.region = {{0, 0, 0}, {100, 100, 100}};
   snapshot.vehicles.resize(1);
