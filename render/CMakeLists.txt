@@ -6,6 +6,7 @@ add_library(swarm3d_render STATIC
   contact_sheet.cpp
   frame_recorder.cpp
   half_res_layer.cpp
+  link_selection.cpp
   mesh.cpp
   osmesa_context.cpp
   overlay.cpp

@@ -549,27 +549,13 @@ void SceneRenderer::Draw(const engine::Snapshot& snapshot, const engine::Overlay
     }
   }
   if (spec.show_links && snapshot.links.size() <= kMaxLinks) {
-    // the links drawn: all of them, or the shortest kShortestLinks (by squared length, then by
-    // index), drawn in index order so the blend is the same whatever the selection's order
-    std::vector<std::pair<double, size_t>>& order = link_order_;
-    order.clear();
-    for (size_t k = 0; k < snapshot.links.size(); ++k) {
-      const auto [i, j] = snapshot.links[k];
-      if (i >= snapshot.vehicles.size() || j >= snapshot.vehicles.size()) continue;
-      const Vec3 d = snapshot.vehicles[i].pose.position_m - snapshot.vehicles[j].pose.position_m;
-      order.emplace_back(engine::SquaredNorm(d), k);
-    }
-    if (order.size() > kShortestLinks) {
-      std::nth_element(order.begin(), order.begin() + kShortestLinks, order.end());
-      order.resize(kShortestLinks);
-      std::sort(order.begin(), order.end(),
-                [](const auto& a, const auto& b) { return a.second < b.second; });
-    }
+    const std::vector<size_t>& drawn = link_selection_.Select(
+        snapshot, kShortestLinks, kNearestLinks, kShortestLinks);
     // dense graphs fade so they do not veil the swarm
-    const double links = std::max<double>(1.0, static_cast<double>(order.size()));
+    const double links = std::max<double>(1.0, static_cast<double>(drawn.size()));
     const auto link_alpha = static_cast<float>(0.30 * std::min(1.0, std::sqrt(150.0 / links)));
-    for (const auto& entry : order) {
-      const auto [i, j] = snapshot.links[entry.second];
+    for (const size_t k : drawn) {
+      const auto [i, j] = snapshot.links[k];
       AddLine(faded, snapshot.vehicles[i].pose.position_m, snapshot.vehicles[j].pose.position_m,
               palette::kLink, link_alpha, link_alpha);
     }

@@ -14,6 +14,7 @@
 #include "engine/snapshot.h"
 #include "render/camera.h"
 #include "render/half_res_layer.h"
+#include "render/link_selection.h"
 #include "render/osmesa_context.h"
 #include "render/overlay.h"
 #include "render/render_spec.h"
@@ -51,10 +52,10 @@ class SceneRenderer {
   /// Communication links are drawn only up to this many: beyond, each line fades below 3 %
   /// opacity and the layer costs several times the swarm itself.
   static constexpr size_t kMaxLinks = 20000;
-  /// A denser graph draws only its this many shortest links (ties by index): the neighbourhood
-  /// structure, where thousands of crossing lines would only veil the frame and cost a third of
-  /// it (the coverage demo's R_c links almost every pair of its 121 vehicles: ~5 000 links).
+  /// A denser graph draws each vehicle's kNearestLinks shortest links, and of those at most this
+  /// many, the shortest (render/link_selection.h).
   static constexpr size_t kShortestLinks = 2000;
+  static constexpr size_t kNearestLinks = 6;
   /// A vehicle drawn shorter than this (pixels) is drawn with its coarse mesh (mesh.h
   /// Simplified): at the coverage demo's 20–30 pixels the detail cannot be seen, and the full
   /// meshes cost a quarter of the frame.
@@ -101,7 +102,7 @@ class SceneRenderer {
   // per-frame vertex and instance streams, kept so frames reuse their capacity
   std::vector<float> lines_, discs_, rings_, solids_, mesh_instances_, coarse_instances_, faded_,
       shells_;
-  std::vector<std::pair<double, size_t>> link_order_;
+  LinkSelection link_selection_;
 };
 
 /// World size of a vehicle marker (half its drawn length) for this snapshot, in metres: the

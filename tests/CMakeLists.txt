@@ -123,6 +123,8 @@ if(SWARM3D_BUILD_RENDER)
   swarm3d_add_test(render_frame_recorder_test SOURCES render/frame_recorder_test.cpp LIBS swarm3d::render)
   swarm3d_add_test(render_half_res_layer_test SOURCES render/half_res_layer_test.cpp
     LIBS swarm3d::render)
+  swarm3d_add_test(render_link_selection_test SOURCES render/link_selection_test.cpp
+    LIBS swarm3d::render)
   swarm3d_add_test(render_mesh_test SOURCES render/mesh_test.cpp LIBS swarm3d::render)
   swarm3d_add_test(render_osmesa_context_test SOURCES render/osmesa_context_test.cpp LIBS swarm3d::render)
   swarm3d_add_test(render_overlay_test SOURCES render/overlay_test.cpp LIBS swarm3d::render)

@@ -324,8 +324,9 @@ TEST_F(SceneRendererTest, LinksDrawnUpToTheirCap) {
   EXPECT_FALSE(Near(Render(), x, y, lit));
 }
 
-TEST_F(SceneRendererTest, ADenseGraphDrawsItsShortestLinks) {
-  // vehicles 0–1 a short link; 2–3 a long one across the floor
+TEST_F(SceneRendererTest, ADenseGraphDrawsEachVehiclesNearestLinks) {
+  // vehicles 0–1 a short link; 2–3 a long one across the floor, each of 2 and 3 with
+  // kNearestLinks shorter links of its own to vehicles beside it
   engine::VehicleState v;
   v.pose.position_m = {8.0, 7.0, 8.0};
   snapshot_.vehicles.push_back(v);
@@ -333,21 +334,33 @@ TEST_F(SceneRendererTest, ADenseGraphDrawsItsShortestLinks) {
   snapshot_.vehicles.push_back(v);
   v.pose.position_m = {9.5, 1.5, 1.0};
   snapshot_.vehicles.push_back(v);
+  snapshot_.links = {{0, 1}, {2, 3}};
+  for (uint32_t end : {2u, 3u}) {
+    for (size_t k = 0; k < SceneRenderer::kNearestLinks; ++k) {
+      v.pose.position_m = snapshot_.vehicles[end].pose.position_m +
+                          engine::Vec3{0.0, 0.15 * static_cast<double>(k + 1), 0.0};
+      snapshot_.links.emplace_back(end, static_cast<uint32_t>(snapshot_.vehicles.size()));
+      snapshot_.vehicles.push_back(v);
+    }
+  }
   int sx = 0, sy = 0, lx = 0, ly = 0;
   Project({5.5, 6.5, 8.0}, sx, sy);
   Project({5.5, 1.5, 1.0}, lx, ly);  // between the floor grid's lines
   // one link fades to a few percent: anything but the background is the link
   auto lit = [](Rgb8 c) { return !IsBackground(c); };
-  // under the limit every link is drawn; one short link more and the long one is dropped
-  snapshot_.links.assign(SceneRenderer::kShortestLinks - 1, {0, 1});
-  snapshot_.links.push_back({2, 3});
+  // a sparse graph is drawn whole
   const Image all = Render();
   EXPECT_TRUE(Near(all, sx, sy, lit));
   EXPECT_TRUE(Near(all, lx, ly, lit));
-  snapshot_.links.insert(snapshot_.links.begin(), {0, 1});
-  const Image shortest = Render();
-  EXPECT_TRUE(Near(shortest, sx, sy, lit));
-  EXPECT_FALSE(Near(shortest, lx, ly, lit));
+  // past the limit, 2–3 is neither end's nearest: dropped; 0–1 stays (vehicle 0's nearest)
+  snapshot_.links.insert(snapshot_.links.end(), SceneRenderer::kShortestLinks, {0, 1});
+  const Image nearest = Render();
+  EXPECT_TRUE(Near(nearest, sx, sy, lit));
+  EXPECT_FALSE(Near(nearest, lx, ly, lit));
+  // without 3's own short links, 2–3 is 3's nearest and stays, though two thousand links of the
+  // graph are shorter (the edge of a swarm keeps its links)
+  std::erase_if(snapshot_.links, [](const auto& link) { return link.first == 3; });
+  EXPECT_TRUE(Near(Render(), lx, ly, lit));
 }
 
 TEST_F(SceneRendererTest, ThousandsOfVehiclesUseImpostorsAtTheSamePlaces) {
